@@ -1,0 +1,128 @@
+cmake_minimum_required(VERSION 3.22)
+project(ranav_bench VERSION 0.1.0 LANGUAGES CXX)
+
+# ---- build settings -------------------------------------------------------
+# Determinism: no FMA contraction, never -ffast-math. Release is -O2.
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+add_compile_options(-ffp-contract=off -Wall -Wextra -Wno-unused-parameter)
+
+option(RANAV_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(RANAV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(RANAV_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(third_party/Dependencies.cmake)
+
+# ---- generated headers ----------------------------------------------------
+# The scenario schema is compiled into the binary so that `ranav` validates
+# scenarios wherever it runs from.
+set(RANAV_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  ${CMAKE_SOURCE_DIR}/scenarios/schema.json)
+if(EXISTS ${CMAKE_SOURCE_DIR}/scenarios/schema.json)
+  file(READ ${CMAKE_SOURCE_DIR}/scenarios/schema.json RANAV_SCHEMA_TEXT)
+else()
+  set(RANAV_SCHEMA_TEXT "{}")
+endif()
+configure_file(src/scenario/schema_json.hpp.in ${RANAV_GENERATED_DIR}/ranav/schema_json.hpp @ONLY)
+
+# ---- modules ----------------------------------------------------------------
+# One library per stage folder; a folder's .cpp files are globbed so that a
+# new file needs no edit here. A folder with headers only is an INTERFACE
+# library. Dependencies follow the data flow and must stay acyclic.
+function(ranav_module name dir)
+  cmake_parse_arguments(M "" "" "DEPS" ${ARGN})
+  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${dir}/*.cpp)
+  if(srcs)
+    add_library(ranav_${name} STATIC ${srcs})
+    target_include_directories(ranav_${name} PUBLIC ${CMAKE_SOURCE_DIR} ${RANAV_GENERATED_DIR})
+    target_link_libraries(ranav_${name} PUBLIC ${M_DEPS})
+  else()
+    add_library(ranav_${name} INTERFACE)
+    target_include_directories(ranav_${name} INTERFACE ${CMAKE_SOURCE_DIR} ${RANAV_GENERATED_DIR})
+    target_link_libraries(ranav_${name} INTERFACE ${M_DEPS})
+  endif()
+endfunction()
+
+ranav_module(common      src/common      DEPS Eigen3::Eigen nlohmann_json::nlohmann_json)
+ranav_module(scenario    src/scenario    DEPS ranav_common)
+ranav_module(world       src/world       DEPS ranav_scenario box2d::box2d)
+ranav_module(sensing     src/sensing     DEPS ranav_world)
+ranav_module(risk        src/risk        DEPS ranav_common)
+ranav_module(perception  src/perception  DEPS ranav_sensing ranav_risk)
+ranav_module(trajectory  src/trajectory  DEPS ranav_common lbfgspp)
+ranav_module(control     src/control     DEPS ranav_trajectory)
+ranav_module(metrics     src/metrics     DEPS ranav_common)
+ranav_module(astar       baselines/astar DEPS ranav_common)
+ranav_module(dstar       baselines/dstar DEPS ranav_common ranav_astar)
+ranav_module(planning    src/planning    DEPS ranav_sensing ranav_perception ranav_risk ranav_trajectory ranav_astar)
+ranav_module(straight    baselines/straight DEPS ranav_planning)
+ranav_module(ego         baselines/ego   DEPS ranav_planning)
+ranav_module(sim         src/sim         DEPS ranav_world ranav_sensing ranav_planning ranav_control ranav_metrics
+                                              ranav_straight ranav_ego ranav_astar ranav_dstar Threads::Threads)
+ranav_module(render      render          DEPS ranav_sim ${OpenCV_LIBS} PkgConfig::OSMESA)
+ranav_module(app         src/app         DEPS ranav_sim ranav_render ranav_metrics CLI11::CLI11)
+
+add_executable(ranav src/main.cpp)
+target_link_libraries(ranav PRIVATE ranav_app)
+
+# ---- tests --------------------------------------------------------------------
+# tests/ mirrors the source tree: tests/<stage>/ tests ranav_<stage>.
+if(RANAV_BUILD_TESTS)
+  enable_testing()
+  add_library(ranav_catch_main STATIC tests/catch_main.cpp)
+  target_link_libraries(ranav_catch_main PUBLIC Catch2::Catch2)
+  target_compile_definitions(ranav_catch_main PUBLIC
+    RANAV_SOURCE_DIR="${CMAKE_SOURCE_DIR}" RANAV_BINARY="$<TARGET_FILE:ranav>")
+
+  function(ranav_tests name dir)
+    cmake_parse_arguments(T "" "" "DEPS" ${ARGN})
+    file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${dir}/*.cpp)
+    if(srcs)
+      add_executable(test_${name} ${srcs})
+      target_link_libraries(test_${name} PRIVATE ranav_catch_main ${T_DEPS})
+      catch_discover_tests(test_${name} TEST_PREFIX "${name}: "
+        WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} PROPERTIES TIMEOUT 600)
+    endif()
+  endfunction()
+
+  ranav_tests(common      tests/common      DEPS ranav_common)
+  ranav_tests(scenario    tests/scenario    DEPS ranav_scenario)
+  ranav_tests(world       tests/world       DEPS ranav_world ranav_sim)
+  ranav_tests(sensing     tests/sensing     DEPS ranav_sensing ranav_sim)
+  ranav_tests(risk        tests/risk        DEPS ranav_risk)
+  ranav_tests(perception  tests/perception  DEPS ranav_perception ranav_sim)
+  ranav_tests(trajectory  tests/trajectory  DEPS ranav_trajectory)
+  ranav_tests(control     tests/control     DEPS ranav_control)
+  ranav_tests(metrics     tests/metrics     DEPS ranav_metrics)
+  ranav_tests(planning    tests/planning    DEPS ranav_planning ranav_sim)
+  ranav_tests(astar       tests/baselines/astar DEPS ranav_astar)
+  ranav_tests(dstar       tests/baselines/dstar DEPS ranav_dstar)
+  ranav_tests(straight    tests/baselines/straight DEPS ranav_straight ranav_sim)
+  ranav_tests(ego         tests/baselines/ego DEPS ranav_ego ranav_sim)
+  ranav_tests(sim         tests/sim         DEPS ranav_sim)
+  ranav_tests(render      tests/render      DEPS ranav_render)
+  ranav_tests(app         tests/app         DEPS ranav_app)
+  # Tests that run build/ranav need it built first.
+  foreach(t app sim)
+    if(TARGET test_${t})
+      add_dependencies(test_${t} ranav)
+    endif()
+  endforeach()
+endif()
+
+# ---- micro-benchmarks (Google Benchmark, optional) -----------------------------
+file(GLOB RANAV_BENCH_SRCS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/bench/*.cpp)
+if(benchmark_FOUND AND RANAV_BENCH_SRCS)
+  add_executable(ranav_microbench ${RANAV_BENCH_SRCS})
+  target_link_libraries(ranav_microbench PRIVATE ranav_sim benchmark::benchmark benchmark::benchmark_main)
+endif()

@@ -1,0 +1,162 @@
+#include "common/params.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace ranav {
+
+void ParamTable::add(std::string key, double& v, std::string doc, double lo, double hi) {
+  entries_.push_back({std::move(key), std::move(doc), ParamInfo::Kind::Double, &v, lo, hi, {}, v});
+}
+void ParamTable::add(std::string key, int& v, std::string doc, double lo, double hi) {
+  entries_.push_back({std::move(key), std::move(doc), ParamInfo::Kind::Int, &v, lo, hi, {}, v});
+}
+void ParamTable::add(std::string key, bool& v, std::string doc) {
+  entries_.push_back({std::move(key), std::move(doc), ParamInfo::Kind::Bool, &v, 0, 1, {}, v});
+}
+void ParamTable::add(std::string key, std::string& v, std::string doc,
+                     std::vector<std::string> choices) {
+  entries_.push_back({std::move(key), std::move(doc), ParamInfo::Kind::String, &v, 0, 0,
+                      std::move(choices), v});
+}
+
+const ParamInfo* ParamTable::find(const std::string& key) const {
+  for (const auto& e : entries_)
+    if (e.key == key) return &e;
+  return nullptr;
+}
+
+namespace {
+std::string range_text(const ParamInfo& e) {
+  std::ostringstream os;
+  os << "[" << e.lo << ", " << e.hi << "]";
+  return os.str();
+}
+}  // namespace
+
+void ParamTable::apply(const nlohmann::json& obj, const std::string& pointer,
+                       std::vector<std::string>& errors) const {
+  if (!obj.is_object()) {
+    errors.push_back((pointer.empty() ? "/" : pointer) + ": expected an object, got " +
+                     obj.type_name());
+    return;
+  }
+  std::vector<std::string> keys;
+  for (const auto& e : entries_) keys.push_back(e.key);
+  for (auto it = obj.begin(); it != obj.end(); ++it) {
+    const std::string where = pointer + "/" + it.key();
+    const ParamInfo* e = find(it.key());
+    if (!e) {
+      std::string hint = did_you_mean(it.key(), keys);
+      errors.push_back(where + ": unknown key" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
+      continue;
+    }
+    const auto& v = it.value();
+    switch (e->kind) {
+      case ParamInfo::Kind::Double: {
+        if (!v.is_number()) {
+          errors.push_back(where + ": expected a number, got " + std::string(v.type_name()));
+          break;
+        }
+        const double x = v.get<double>();
+        if (!std::isfinite(x) || x < e->lo || x > e->hi) {
+          errors.push_back(where + ": " + v.dump() + " is out of range " + range_text(*e));
+          break;
+        }
+        *static_cast<double*>(e->ptr) = x;
+        break;
+      }
+      case ParamInfo::Kind::Int: {
+        if (!v.is_number_integer()) {
+          errors.push_back(where + ": expected an integer, got " + v.dump());
+          break;
+        }
+        const double x = v.get<double>();
+        if (x < e->lo || x > e->hi || std::abs(x) > 2e9) {
+          errors.push_back(where + ": " + v.dump() + " is out of range " + range_text(*e));
+          break;
+        }
+        *static_cast<int*>(e->ptr) = v.get<int>();
+        break;
+      }
+      case ParamInfo::Kind::Bool:
+        if (!v.is_boolean()) {
+          errors.push_back(where + ": expected true or false, got " + v.dump());
+          break;
+        }
+        *static_cast<bool*>(e->ptr) = v.get<bool>();
+        break;
+      case ParamInfo::Kind::String: {
+        if (!v.is_string()) {
+          errors.push_back(where + ": expected a string, got " + std::string(v.type_name()));
+          break;
+        }
+        const auto s = v.get<std::string>();
+        if (!e->choices.empty() &&
+            std::find(e->choices.begin(), e->choices.end(), s) == e->choices.end()) {
+          std::string list;
+          for (const auto& c : e->choices) list += (list.empty() ? "" : ", ") + c;
+          std::string hint = did_you_mean(s, e->choices);
+          errors.push_back(where + ": '" + s + "' is not one of " + list +
+                           (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
+          break;
+        }
+        *static_cast<std::string*>(e->ptr) = s;
+        break;
+      }
+    }
+  }
+}
+
+nlohmann::json ParamTable::to_json() const {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& e : entries_) {
+    switch (e.kind) {
+      case ParamInfo::Kind::Double: j[e.key] = *static_cast<const double*>(e.ptr); break;
+      case ParamInfo::Kind::Int: j[e.key] = *static_cast<const int*>(e.ptr); break;
+      case ParamInfo::Kind::Bool: j[e.key] = *static_cast<const bool*>(e.ptr); break;
+      case ParamInfo::Kind::String: j[e.key] = *static_cast<const std::string*>(e.ptr); break;
+    }
+  }
+  return j;
+}
+
+namespace {
+size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t sub = prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub});
+    }
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+}  // namespace
+
+std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates) {
+  // Bounded so that pathological input cannot cost quadratic time in its length.
+  if (word.size() > 64) return "";
+  std::string best;
+  size_t best_d = std::max<size_t>(2, word.size() / 3) + 1;
+  for (const auto& c : candidates) {
+    const size_t d = edit_distance(word, c);
+    if (d < best_d) {
+      best_d = d;
+      best = c;
+    }
+  }
+  return best;
+}
+
+nlohmann::json parse_set_value(const std::string& text) {
+  auto j = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded()) return nlohmann::json(text);
+  return j;
+}
+
+}  // namespace ranav

@@ -1,0 +1,127 @@
+// The scenario model: what a world is, immutable during a trial (the MuJoCo
+// "model"). A scenario file may carry a `randomize` block; draw_trial() turns
+// it into the concrete scenario of one trial. The format is documented in
+// README.md and scenarios/schema.json.
+#pragma once
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "common/geometry.hpp"
+#include "common/params.hpp"
+
+namespace ranav {
+
+/// Semantic class of an obstacle (what LMSCNet would label it).
+enum class SemanticClass { Building, Wall, Tree, Vehicle, Person, Unknown };
+
+/// The JSON name of a class ("building", ...).
+const char* to_string(SemanticClass c);
+
+/// Shape of an obstacle's footprint in the x-y plane.
+struct Shape {
+  enum class Kind { Box, Circle, Polygon };
+  Kind kind = Kind::Circle;
+  Vec2 center = Vec2::Zero();       // box and circle: centre; polygon: centroid of its vertices
+  Vec2 half_extent = Vec2::Zero();  // box: half length along its own x and y
+  double yaw = 0.0;                 // box: rotation (rad), from JSON `yaw_deg`
+  double radius = 0.0;              // circle
+  std::vector<Vec2> vertices;       // polygon, world frame, counter-clockwise, convex
+};
+
+/// What makes a sudden-start obstacle start. Any one trigger firing starts it.
+struct Trigger {
+  enum class Kind { Distance, Time, LineOfSight };
+  Kind kind = Kind::Distance;
+  double distance = 0.0;  // Distance: robot within this many metres of the obstacle's centre
+  double time = 0.0;      // Time: simulation time >= this (s)
+  double max_range = 1e9; // LineOfSight: only when the robot is also within this range (m)
+};
+
+/// How an obstacle moves once it moves.
+struct Motion {
+  std::vector<Vec2> waypoints;  // visited in order from the start position; empty = use heading
+  double heading = 0.0;         // rad, used when waypoints is empty
+  double speed = 0.0;           // m/s
+  enum class End { Stop, Loop } end = End::Stop;  // at the last waypoint (loop returns to the first)
+  double start_delay = 0.0;     // s between the start (t = 0 or the trigger) and walking
+};
+
+/// Behaviour of an obstacle over a trial.
+struct Behaviour {
+  enum class Kind { Stationary, Dynamic, SuddenStart };
+  Kind kind = Kind::Stationary;
+  Motion motion;                  // Dynamic and SuddenStart
+  std::vector<Trigger> triggers;  // SuddenStart only, at least one
+};
+
+/// One obstacle. Static classes (building, wall, tree) are always Stationary.
+struct Obstacle {
+  std::string id;  // unique within the scenario
+  SemanticClass cls = SemanticClass::Unknown;
+  Shape shape;
+  double height = 1.0;  // m, extruded from the ground (kept for 3-D sensing and rendering)
+  Behaviour behaviour;
+};
+
+/// The robot and its limits (point mass in the plane at a fixed altitude).
+struct RobotSpec {
+  Vec2 start = Vec2::Zero();
+  Vec2 goal = Vec2::Zero();
+  double radius = 0.2;    // m, collision radius
+  double v_max = 2.0;     // m/s
+  double a_max = 3.0;     // m/s^2
+  double altitude = 1.0;  // m, flight height
+  void describe(ParamTable& t);
+};
+
+/// The 2-D LiDAR on the robot. Angles are in the world frame (the robot does
+/// not yaw); the scan starts at -fov/2 and has round(fov / resolution) rays
+/// (one more when the field of view is less than 360 degrees).
+struct SensorSpec {
+  double range = 10.0;          // m
+  double fov_deg = 360.0;       // deg
+  double resolution_deg = 0.5;  // deg between rays
+  double rate_hz = 10.0;        // scans per second
+  double range_noise = 0.0;     // m, standard deviation of Gaussian range noise
+  void describe(ParamTable& t);
+};
+
+/// Trial settings of a scenario.
+struct TrialSpec {
+  int count = 10;               // default number of trials of `ranav run`
+  double timeout_s = 60.0;      // simulated seconds before a trial is a timeout
+  double goal_tolerance = 0.3;  // m, success radius around the goal
+  void describe(ParamTable& t);
+};
+
+/// One `randomize` entry: a named field of one obstacle drawn per trial.
+struct Randomization {
+  std::string obstacle;  // obstacle id
+  /// trigger_distance | trigger_time | speed | heading_deg (absolute) |
+  /// heading_jitter_deg (added) | start_delay | position_jitter (added to x and y,
+  /// drawn independently)
+  std::string field;
+  enum class Dist { Uniform, Normal, Choice } dist = Dist::Uniform;
+  double a = 0.0, b = 0.0;      // uniform [a, b); normal mean a, sd b
+  std::vector<double> choices;  // choice
+};
+
+/// A whole scenario.
+struct Scenario {
+  int version = 1;
+  std::string name;     // defaults to the file stem
+  std::string description;
+  Vec2 bounds_min = Vec2(-50, -50), bounds_max = Vec2(50, 50);  // robot leaving them = collision with "bounds"
+  double step_s = 0.01;  // fixed simulation step
+  RobotSpec robot;
+  SensorSpec sensor;
+  TrialSpec trials;
+  std::vector<Obstacle> obstacles;
+  std::vector<Randomization> randomize;
+  nlohmann::json planner = nlohmann::json::object();  // planner.<name>.<key> overrides
+  nlohmann::json source;  // the resolved JSON document (after --set), for provenance
+};
+
+}  // namespace ranav
