@@ -33,6 +33,14 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/scenarios/schema.json)
 else()
   set(RANAV_SCHEMA_TEXT "{}")
 endif()
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+  OUTPUT_VARIABLE RANAV_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT RANAV_GIT_REVISION)
+  set(RANAV_GIT_REVISION "unknown")
+endif()
+string(TOUPPER "${CMAKE_BUILD_TYPE}" RANAV_BUILD_TYPE_UPPER)
+set(RANAV_COMPILE_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${RANAV_BUILD_TYPE_UPPER}} -ffp-contract=off")
+configure_file(src/app/build_info.hpp.in ${RANAV_GENERATED_DIR}/ranav/build_info.hpp @ONLY)
 configure_file(src/scenario/schema_json.hpp.in ${RANAV_GENERATED_DIR}/ranav/schema_json.hpp @ONLY)
 
 # ---- modules ----------------------------------------------------------------

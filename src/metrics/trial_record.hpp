@@ -31,6 +31,7 @@ struct TrialRecord {
   int replans = 0;                  // planning calls that returned a new trajectory
   int plan_calls = 0;
   double plan_ms_mean = 0.0, plan_ms_p50 = 0.0, plan_ms_p90 = 0.0, plan_ms_p99 = 0.0, plan_ms_max = 0.0;
+  std::vector<double> plan_ms_samples;  // every call's thread CPU time, for pooled percentiles
   double sim_wall_s = 0.0;          // wall time of the whole trial
   std::string trajectory_hash;      // 16 hex digits over the executed states, bit-exact
   nlohmann::json extra = nlohmann::json::object();  // stage-specific fields (perception, sweep keys)

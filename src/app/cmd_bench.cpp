@@ -1,0 +1,27 @@
+// `ranav bench --scenarios A,B --planners P,Q ...`: every scenario x planner pair.
+#include <memory>
+
+#include "app/cli.hpp"
+#include "app/trial_args.hpp"
+
+namespace ranav {
+
+void register_bench(CLI::App& app, int& exit_code) {
+  struct Args {
+    std::string scenarios;
+    std::string planners;
+    TrialArgs trial;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand("bench", "Run every scenario x planner pair into one results folder");
+  cmd->add_option("--scenarios", args->scenarios, "Comma-separated scenario files")->required();
+  cmd->add_option("--planners", args->planners, "Comma-separated planner names")->required();
+  add_trial_options(cmd, args->trial, "results/runs/bench");
+  cmd->callback([args, &exit_code] {
+    const auto scenarios = load_scenarios(split_list(args->scenarios), args->trial.sets);
+    exit_code = run_and_report(scenarios, split_list(args->planners), args->trial,
+                               joined_command_line());
+  });
+}
+
+}  // namespace ranav

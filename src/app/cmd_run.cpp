@@ -1,0 +1,27 @@
+// `ranav run SCENARIO --planner NAME ...`: trials of one scenario with one planner.
+#include <memory>
+
+#include "app/cli.hpp"
+#include "app/trial_args.hpp"
+
+namespace ranav {
+
+void register_run(CLI::App& app, int& exit_code) {
+  struct Args {
+    std::string scenario;
+    std::string planner = "straight";
+    TrialArgs trial;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand("run", "Fly one planner through trials of one scenario");
+  cmd->add_option("scenario", args->scenario, "Scenario JSON file")->required();
+  cmd->add_option("--planner,-p", args->planner, "Planner name (see `ranav planners`)")
+      ->capture_default_str();
+  add_trial_options(cmd, args->trial, "results/runs/latest");
+  cmd->callback([args, &exit_code] {
+    const auto scenarios = load_scenarios({args->scenario}, args->trial.sets);
+    exit_code = run_and_report(scenarios, {args->planner}, args->trial, joined_command_line());
+  });
+}
+
+}  // namespace ranav

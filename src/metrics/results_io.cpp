@@ -1,0 +1,92 @@
+#include "metrics/results_io.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <sstream>
+#include <stdexcept>
+#include <unistd.h>
+
+#include "common/error.hpp"
+#include "metrics/summary.hpp"
+
+namespace ranav {
+
+namespace fs = std::filesystem;
+
+void write_file_atomic(const std::string& path, const std::string& content) {
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error(path + ": cannot write (" + std::strerror(errno) + ")");
+    out << content;
+    out.flush();
+    if (!out) throw std::runtime_error(path + ": write failed");
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw std::runtime_error(path + ": cannot rename temporary file into place");
+  }
+}
+
+void ensure_directory(const std::string& dir) {
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw InputError(dir + ": exists and is not a directory");
+  fs::create_directories(dir, ec);
+  if (ec) throw InputError(dir + ": cannot create directory (" + ec.message() + ")");
+}
+
+JsonlAppender::JsonlAppender(const std::string& path) : out_(path, std::ios::app), path_(path) {
+  if (!out_) throw InputError(path + ": cannot open for appending");
+}
+
+void JsonlAppender::append(const TrialRecord& r) {
+  const std::string line = to_json(r).dump() + "\n";
+  std::lock_guard<std::mutex> lock(mutex_);
+  out_ << line;
+  out_.flush();
+}
+
+std::vector<TrialRecord> read_trials_jsonl(const std::string& path, bool tolerate_truncated_tail) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  std::vector<TrialRecord> out;
+  size_t pos = 0;
+  int line_no = 0;
+  while (pos < text.size()) {
+    const size_t nl = text.find('\n', pos);
+    const bool last = nl == std::string::npos;
+    const std::string line = text.substr(pos, last ? std::string::npos : nl - pos);
+    pos = last ? text.size() : nl + 1;
+    ++line_no;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    auto j = nlohmann::json::parse(line, nullptr, false);
+    if (j.is_discarded()) {
+      if (last && tolerate_truncated_tail) break;  // killed mid-write: the trial reruns
+      throw InputError(path + ":" + std::to_string(line_no) + ": not valid JSON");
+    }
+    try {
+      out.push_back(trial_record_from_json(j));
+    } catch (const InputError& e) {
+      throw InputError(path + ":" + std::to_string(line_no) + ": " + e.what());
+    }
+  }
+  return out;
+}
+
+std::string records_to_jsonl(std::vector<TrialRecord> records) {
+  std::sort(records.begin(), records.end(), record_less);
+  std::string s;
+  for (const auto& r : records) s += to_json(r).dump() + "\n";
+  return s;
+}
+
+}  // namespace ranav
