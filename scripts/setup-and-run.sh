@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# The README's main command: installs what is missing, builds build/ranav and
+# runs the main job on the shipped scenarios.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
+bash scripts/build.sh -DRANAV_BUILD_TESTS=OFF
+jobs=$(nproc 2>/dev/null || echo 2)
+scenarios=$(ls scenarios/sample_*.json | paste -sd, -)
+build/ranav bench --scenarios "$scenarios" --planners straight --jobs "$jobs" --out results/runs/samples
