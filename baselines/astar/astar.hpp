@@ -1,0 +1,75 @@
+// A* on an 8-connected grid: P. E. Hart, N. J. Nilsson, B. Raphael, "A Formal
+// Basis for the Heuristic Determination of Minimum Cost Paths", IEEE Trans.
+// Systems Science and Cybernetics 4(2), 1968.
+//
+// Octile step costs, no corner cutting (see grid_graph.hpp), octile heuristic
+// (consistent, so with heuristic_weight 1 the first expansion of the goal is
+// optimal and no node is reopened).
+//
+// Deterministic tie-breaking: the open list pops the smallest f; among equal f
+// the largest g (the node deepest along its path, which keeps the search on
+// one of the equally short paths instead of widening over all of them); among
+// equal f and g the smallest cell index (row-major). Neighbours are generated
+// in kGridMoves order and only a strictly smaller g updates a node.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "baselines/astar/grid_graph.hpp"
+#include "baselines/astar/grid_path.hpp"
+#include "common/params.hpp"
+
+namespace ranav {
+
+/// Parameters of the grid A*.
+struct AStarParams {
+  int max_expansions = 50'000'000;  // node expansions per search before giving up with CapReached
+  double heuristic_weight = 1.0;    // f = g + w h; 1 is optimal A*, w > 1 is weighted A* (w-suboptimal)
+
+  void describe(ParamTable& t) {
+    t.add("max_expansions", max_expansions, "node expansions per search before giving up", 1, 2e9);
+    t.add("heuristic_weight", heuristic_weight, "f = g + w*h; 1 = optimal A*, >1 = weighted A*", 1, 100);
+  }
+};
+
+/// A reusable A* search: keeps its per-cell arrays between calls and marks
+/// them with a generation counter, so a new search does not clear them.
+class AStarSearch {
+ public:
+  explicit AStarSearch(AStarParams params = {}) : params_(params) {}
+
+  /// Shortest path from start to goal on `grid` read with `rule`.
+  GridPath search(const Grid2D<uint8_t>& grid, Cell start, Cell goal,
+                  CellRule rule = CellRule::Occupancy);
+  /// Same, on an existing graph view.
+  GridPath search(const GridGraph& graph, Cell start, Cell goal);
+
+  const AStarParams& params() const { return params_; }
+  AStarParams& params() { return params_; }
+
+ private:
+  struct Node {
+    double g;
+    int32_t parent;
+    uint32_t stamp;  // == generation_ when g/parent/closed belong to the current search
+    uint8_t closed;
+  };
+  struct OpenEntry {
+    double f;
+    double g;
+    uint32_t index;
+  };
+
+  void begin_search(size_t cells);
+
+  AStarParams params_;
+  std::vector<Node> nodes_;
+  std::vector<OpenEntry> open_;
+  uint32_t generation_ = 0;
+};
+
+/// One-shot A* (allocates its buffers; use AStarSearch for repeated searches).
+GridPath astar_search(const Grid2D<uint8_t>& grid, Cell start, Cell goal,
+                      CellRule rule = CellRule::Occupancy, const AStarParams& params = {});
+
+}  // namespace ranav
