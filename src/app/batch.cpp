@@ -7,7 +7,6 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <map>
 #include <mutex>
 #include <set>
 #include <thread>
@@ -36,6 +35,12 @@ std::vector<std::string> split_list(const std::string& s) {
   return out;
 }
 
+std::string record_key(const TrialRecord& r) {
+  auto it = r.extra.find("params");
+  const std::string params = it == r.extra.end() ? "{}" : it->dump();
+  return r.scenario + "\t" + r.planner + "\t" + params + "\t" + std::to_string(r.trial);
+}
+
 namespace {
 
 nlohmann::json planner_params(const Scenario& s, const std::string& planner) {
@@ -43,20 +48,15 @@ nlohmann::json planner_params(const Scenario& s, const std::string& planner) {
   return it == s.planner.end() ? nlohmann::json::object() : *it;
 }
 
-/// One trial to run, in the canonical job order.
-struct Job {
-  size_t scenario;
-  std::string planner;
-  int trial;
-};
-
-using Key = std::tuple<std::string, std::string, int>;
+std::string job_key(const ScenarioVariant& v, const std::string& planner, int trial) {
+  return v.scenario.name + "\t" + planner + "\t" + v.params.dump() + "\t" + std::to_string(trial);
+}
 
 /// Reports progress on stderr when it is a terminal; silent otherwise.
 class Progress {
  public:
-  explicit Progress(int total) : total_(total), tty_(::isatty(STDERR_FILENO) == 1),
-                                 start_(std::chrono::steady_clock::now()) {}
+  explicit Progress(int total)
+      : total_(total), tty_(::isatty(STDERR_FILENO) == 1), start_(std::chrono::steady_clock::now()) {}
   void tick() {
     const int done = ++done_;
     if (!tty_) return;
@@ -81,62 +81,100 @@ class Progress {
 
 }  // namespace
 
-void check_planners(const std::vector<Scenario>& scenarios, const std::vector<std::string>& planners) {
+std::vector<BatchJob> canonical_jobs(const std::vector<ScenarioVariant>& variants,
+                                     const std::vector<std::string>& planners, int trials) {
+  std::vector<BatchJob> jobs;
+  for (size_t vi = 0; vi < variants.size(); ++vi) {
+    const int n = trials >= 0 ? trials : variants[vi].scenario.trials.count;
+    for (const auto& p : planners)
+      for (int t = 0; t < n; ++t) jobs.push_back({vi, p, t, 0});
+  }
+  auto key = [&](const BatchJob& j) {
+    return std::make_tuple(variants[j.variant].scenario.name, j.planner,
+                           variants[j.variant].params.dump(), j.trial);
+  };
+  std::sort(jobs.begin(), jobs.end(), [&](const BatchJob& a, const BatchJob& b) { return key(a) < key(b); });
+  for (size_t i = 0; i < jobs.size(); ++i) jobs[i].index = i;
+  for (size_t i = 1; i < jobs.size(); ++i)
+    if (key(jobs[i]) == key(jobs[i - 1]))
+      throw InputError("the same trial appears twice (scenario '" +
+                       variants[jobs[i].variant].scenario.name + "', planner '" + jobs[i].planner +
+                       "'): give each scenario and planner once");
+  return jobs;
+}
+
+void check_planners(const std::vector<ScenarioVariant>& variants, const std::vector<std::string>& planners) {
   if (planners.empty()) throw InputError("--planners: no planner given");
   for (const auto& name : planners) {
     const PlannerInfo& info = find_planner(name);
-    for (const auto& s : scenarios) {
+    for (const auto& v : variants) {
       try {
-        info.make(planner_params(s, name));
+        info.make(planner_params(v.scenario, name));
       } catch (const InputError& e) {
-        throw InputError(s.name + ": /planner/" + name + ": " + e.what());
+        throw InputError(v.scenario.name + ": /planner/" + name + ": " + e.what());
       }
     }
   }
 }
 
-BatchResult run_batch(const std::vector<Scenario>& scenarios, const std::vector<std::string>& planners,
-                      const BatchOptions& options) {
-  check_planners(scenarios, planners);
+std::vector<SummaryRow> write_results(const std::string& out_dir, std::vector<TrialRecord>& records) {
+  std::sort(records.begin(), records.end(), record_less);
+  write_file_atomic((fs::path(out_dir) / "trials.jsonl").string(), records_to_jsonl(records));
+  std::vector<SummaryRow> rows = summarize(records);
+  write_file_atomic((fs::path(out_dir) / "summary.csv").string(), summary_csv(rows));
+  write_file_atomic((fs::path(out_dir) / "table.md").string(), summary_markdown_table(rows));
+  return rows;
+}
+
+BatchResult run_batch(const std::vector<ScenarioVariant>& variants,
+                      const std::vector<std::string>& planners, const BatchOptions& options) {
+  check_planners(variants, planners);
+  if (options.shard_count < 1 || options.shard_index < 0 || options.shard_index >= options.shard_count)
+    throw InputError("--shard: K/N needs 0 <= K < N");
+  const std::vector<BatchJob> all = canonical_jobs(variants, planners, options.trials);
   ensure_directory(options.out_dir);
   const std::string jsonl = (fs::path(options.out_dir) / "trials.jsonl").string();
 
   BatchResult result;
-  std::set<Key> done;
+  std::set<std::string> done;
   if (options.resume && fs::exists(jsonl)) {
-    for (auto& r : read_trials_jsonl(jsonl, /*tolerate_truncated_tail=*/true)) {
-      if (done.insert({r.scenario, r.planner, r.trial}).second) result.records.push_back(std::move(r));
-    }
-    // A truncated tail or duplicate would otherwise survive into the next append.
+    for (auto& r : read_trials_jsonl(jsonl, /*tolerate_truncated_tail=*/true))
+      if (done.insert(record_key(r)).second) result.records.push_back(std::move(r));
+    // Rewritten so that a truncated tail or a duplicate cannot survive the next append.
     write_file_atomic(jsonl, records_to_jsonl(result.records));
   } else {
     write_file_atomic(jsonl, "");
   }
   result.skipped = static_cast<int>(result.records.size());
 
-  std::vector<Job> jobs;
-  for (size_t si = 0; si < scenarios.size(); ++si) {
-    const int n = options.trials >= 0 ? options.trials : scenarios[si].trials.count;
-    for (const auto& p : planners)
-      for (int t = 0; t < n; ++t)
-        if (!done.count({scenarios[si].name, p, t})) jobs.push_back({si, p, t});
-  }
+  std::vector<BatchJob> jobs;
+  for (const auto& j : all)
+    if (static_cast<int>(j.index % options.shard_count) == options.shard_index &&
+        !done.count(job_key(variants[j.variant], j.planner, j.trial)))
+      jobs.push_back(j);
 
-  nlohmann::json config;
+  nlohmann::json config = options.describe;
   config["scenarios"] = nlohmann::json::array();
-  for (const auto& s : scenarios) config["scenarios"].push_back(s.source);
+  for (const auto& v : variants) config["scenarios"].push_back({{"params", v.params}, {"scenario", v.scenario.source}});
   config["planners"] = nlohmann::json::object();
   for (const auto& p : planners) {
-    nlohmann::json per = nlohmann::json::object();
-    for (const auto& s : scenarios) {
+    nlohmann::json per = nlohmann::json::array();
+    for (const auto& v : variants) {
       nlohmann::json params = find_planner(p).defaults();
-      for (auto& [k, v] : planner_params(s, p).items()) params[k] = v;
-      per[s.name] = params;
+      for (auto& [k, val] : planner_params(v.scenario, p).items()) params[k] = val;
+      per.push_back(params);
     }
     config["planners"][p] = per;
   }
   config["trials"] = options.trials;
-  config["sets"] = options.sets;
+  config["variants"] = nlohmann::json::array();
+  for (const auto& v : variants)
+    config["variants"].push_back({{"name", v.scenario.name},
+                                  {"params", v.params},
+                                  {"trials", options.trials >= 0 ? options.trials : v.scenario.trials.count}});
+  config["planner_names"] = planners;
+  config["jobs_total"] = all.size();
+  config["shard"] = {{"index", options.shard_index}, {"count", options.shard_count}};
   write_file_atomic((fs::path(options.out_dir) / "provenance.json").string(),
                     make_provenance(config, options.seed, options.command_line).dump(2) + "\n");
 
@@ -146,9 +184,22 @@ BatchResult run_batch(const std::vector<Scenario>& scenarios, const std::vector<
   std::atomic<size_t> next{0};
   auto worker = [&] {
     for (size_t i = next++; i < jobs.size(); i = next++) {
+      const ScenarioVariant& v = variants[jobs[i].variant];
       TrialOptions topt;
       topt.master_seed = options.seed;
-      fresh[i] = run_trial(scenarios[jobs[i].scenario], jobs[i].planner, jobs[i].trial, topt);
+      try {
+        fresh[i] = run_trial(v.scenario, jobs[i].planner, jobs[i].trial, topt);
+      } catch (const std::exception& e) {
+        // run_trial turns planner faults into records itself; this is the last line of defence.
+        fresh[i] = TrialRecord{};
+        fresh[i].scenario = v.scenario.name;
+        fresh[i].planner = jobs[i].planner;
+        fresh[i].trial = jobs[i].trial;
+        fresh[i].seed = options.seed;
+        fresh[i].outcome = Outcome::Error;
+        fresh[i].message = e.what();
+      }
+      if (!v.params.empty()) fresh[i].extra["params"] = v.params;
       appender.append(fresh[i]);
       progress.tick();
     }
@@ -161,12 +212,7 @@ BatchResult run_batch(const std::vector<Scenario>& scenarios, const std::vector<
 
   for (auto& r : fresh) result.records.push_back(std::move(r));
   result.ran = static_cast<int>(jobs.size());
-  std::sort(result.records.begin(), result.records.end(), record_less);
-  write_file_atomic(jsonl, records_to_jsonl(result.records));
-  result.rows = summarize(result.records);
-  write_file_atomic((fs::path(options.out_dir) / "summary.csv").string(), summary_csv(result.rows));
-  write_file_atomic((fs::path(options.out_dir) / "table.md").string(),
-                    summary_markdown_table(result.rows));
+  result.rows = write_results(options.out_dir, result.records);
   return result;
 }
 

@@ -17,6 +17,8 @@ int run_cli(int argc, char** argv) {
   register_bench(app, exit_code);
   register_planners(app, exit_code);
   register_path(app, exit_code);
+  register_sweep(app, exit_code);
+  register_merge(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -18,9 +18,8 @@ void register_bench(CLI::App& app, int& exit_code) {
   cmd->add_option("--planners", args->planners, "Comma-separated planner names")->required();
   add_trial_options(cmd, args->trial, "results/runs/bench");
   cmd->callback([args, &exit_code] {
-    const auto scenarios = load_scenarios(split_list(args->scenarios), args->trial.sets);
-    exit_code = run_and_report(scenarios, split_list(args->planners), args->trial,
-                               joined_command_line());
+    const auto variants = load_variants(split_list(args->scenarios), args->trial.sets, {});
+    exit_code = run_and_report(variants, split_list(args->planners), args->trial, {{"command", "bench"}});
   });
 }
 

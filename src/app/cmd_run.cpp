@@ -19,8 +19,8 @@ void register_run(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   add_trial_options(cmd, args->trial, "results/runs/latest");
   cmd->callback([args, &exit_code] {
-    const auto scenarios = load_scenarios({args->scenario}, args->trial.sets);
-    exit_code = run_and_report(scenarios, {args->planner}, args->trial, joined_command_line());
+    const auto variants = load_variants({args->scenario}, args->trial.sets, {});
+    exit_code = run_and_report(variants, {args->planner}, args->trial, {{"command", "run"}});
   });
 }
 

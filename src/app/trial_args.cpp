@@ -1,15 +1,30 @@
 #include "app/trial_args.hpp"
 
+#include <cstdlib>
 #include <iostream>
+#include <set>
 
 #include "common/error.hpp"
+#include "common/params.hpp"
 #include "scenario/scenario_io.hpp"
 
 namespace ranav {
 
 namespace {
 std::string g_command_line;
+
+int parse_int(const std::string& text, const std::string& what) {
+  size_t used = 0;
+  int v = 0;
+  try {
+    v = std::stoi(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size()) throw InputError(what + ": '" + text + "' is not an integer");
+  return v;
 }
+}  // namespace
 
 void set_command_line(int argc, char** argv) {
   g_command_line.clear();
@@ -26,39 +41,102 @@ void add_trial_options(CLI::App* cmd, TrialArgs& args, const std::string& defaul
   cmd->add_option("--jobs,-j", args.jobs, "Worker threads (records are identical for any value)")
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
-  cmd->add_option("--set", args.sets, "Override a scenario or planner value: key=value, e.g. robot.v_max=3 or planner.straight.k=1");
+  cmd->add_option("--set", args.sets,
+                  "Override a scenario or planner value: key=value, e.g. robot.v_max=3 or "
+                  "planner.ranav.lambda=2 (repeatable)");
   cmd->add_option("--out", args.out, "Results folder")->capture_default_str();
   cmd->add_flag("--resume", args.resume, "Keep finished trials found in the folder and run only the rest");
+  cmd->add_option("--shard", args.shard,
+                  "K/N: run only the jobs whose canonical index is K mod N (default: from "
+                  "SLURM_ARRAY_TASK_ID and SLURM_ARRAY_TASK_COUNT, else 0/1)");
 }
 
-std::vector<Scenario> load_scenarios(const std::vector<std::string>& paths,
-                                     const std::vector<std::string>& sets) {
+std::vector<ScenarioVariant> load_variants(const std::vector<std::string>& paths,
+                                           const std::vector<std::string>& sets,
+                                           const std::vector<nlohmann::json>& param_sets) {
   if (paths.empty()) throw InputError("no scenario given");
-  std::vector<Scenario> out;
-  for (const auto& p : paths) {
-    out.push_back(load_scenario_file(p, sets));
-    for (size_t i = 0; i + 1 < out.size(); ++i)
-      if (out[i].name == out.back().name)
-        throw InputError(p + ": scenario name '" + out.back().name + "' is used twice");
+  const std::vector<nlohmann::json> psets =
+      param_sets.empty() ? std::vector<nlohmann::json>{nlohmann::json::object()} : param_sets;
+  std::vector<ScenarioVariant> out;
+  std::set<std::string> names;
+  for (const auto& path : paths) {
+    std::string name;
+    for (const auto& ps : psets) {
+      std::vector<std::string> all = sets;
+      for (auto it = ps.begin(); it != ps.end(); ++it) all.push_back(it.key() + "=" + it.value().dump());
+      ScenarioVariant v{load_scenario_file(path, all), ps};
+      name = v.scenario.name;
+      out.push_back(std::move(v));
+    }
+    if (!names.insert(name).second)
+      throw InputError(path + ": scenario name '" + name + "' is used twice");
   }
   return out;
 }
 
-int run_and_report(const std::vector<Scenario>& scenarios, const std::vector<std::string>& planners,
-                   const TrialArgs& args, const std::string& command_line) {
+std::vector<nlohmann::json> grid_product(const std::vector<std::string>& grids) {
+  std::vector<nlohmann::json> product{nlohmann::json::object()};
+  std::set<std::string> keys;
+  for (const auto& g : grids) {
+    const size_t eq = g.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw InputError("--grid " + g + ": expected key=v1,v2,...");
+    const std::string key = g.substr(0, eq);
+    if (!keys.insert(key).second) throw InputError("--grid " + g + ": key '" + key + "' given twice");
+    std::vector<nlohmann::json> values;
+    for (const auto& v : split_list(g.substr(eq + 1))) values.push_back(parse_set_value(v));
+    if (values.empty()) throw InputError("--grid " + g + ": no values");
+    std::vector<nlohmann::json> next;
+    for (const auto& base : product)
+      for (const auto& v : values) {
+        nlohmann::json p = base;
+        p[key] = v;
+        next.push_back(std::move(p));
+      }
+    product = std::move(next);
+  }
+  return product;
+}
+
+std::pair<int, int> parse_shard(const std::string& text) {
+  if (text.empty()) {
+    const char* id = std::getenv("SLURM_ARRAY_TASK_ID");
+    const char* count = std::getenv("SLURM_ARRAY_TASK_COUNT");
+    if (!id || !count) return {0, 1};
+    const char* min = std::getenv("SLURM_ARRAY_TASK_MIN");
+    const int k = parse_int(id, "SLURM_ARRAY_TASK_ID") - (min ? parse_int(min, "SLURM_ARRAY_TASK_MIN") : 0);
+    const int n = parse_int(count, "SLURM_ARRAY_TASK_COUNT");
+    if (n < 1 || k < 0 || k >= n) throw InputError("Slurm array variables give an invalid shard");
+    return {k, n};
+  }
+  const size_t slash = text.find('/');
+  if (slash == std::string::npos) throw InputError("--shard " + text + ": expected K/N");
+  const int k = parse_int(text.substr(0, slash), "--shard K");
+  const int n = parse_int(text.substr(slash + 1), "--shard N");
+  if (n < 1 || k < 0 || k >= n) throw InputError("--shard " + text + ": needs 0 <= K < N");
+  return {k, n};
+}
+
+int run_and_report(const std::vector<ScenarioVariant>& variants,
+                   const std::vector<std::string>& planners, const TrialArgs& args,
+                   const nlohmann::json& describe) {
   BatchOptions opt;
   opt.trials = args.trials;
   opt.jobs = args.jobs;
   opt.seed = args.seed;
   opt.out_dir = args.out;
   opt.resume = args.resume;
-  opt.sets = args.sets;
-  opt.command_line = command_line;
-  const BatchResult res = run_batch(scenarios, planners, opt);
+  std::tie(opt.shard_index, opt.shard_count) = parse_shard(args.shard);
+  opt.describe = describe;
+  opt.describe["sets"] = args.sets;
+  opt.command_line = joined_command_line();
+  const BatchResult res = run_batch(variants, planners, opt);
   std::cout << summary_text_table(res.rows);
   std::cout << res.ran << " trials run";
   if (res.skipped) std::cout << ", " << res.skipped << " already finished";
-  std::cout << "; results in " << args.out << "/ (trials.jsonl, summary.csv, table.md, provenance.json)\n";
+  if (opt.shard_count > 1) std::cout << " (shard " << opt.shard_index << "/" << opt.shard_count << ")";
+  std::cout << "; results in " << args.out
+            << "/ (trials.jsonl, summary.csv, table.md, provenance.json)\n";
   for (const auto& r : res.rows) {
     if (r.failed_trials.empty()) continue;
     std::cout << "  " << r.scenario << " / " << r.planner << " not successful:";

@@ -1,4 +1,4 @@
-// Options shared by the commands that run trials (run, bench).
+// Options shared by the commands that run trials (run, bench, sweep).
 #pragma once
 #include <CLI/CLI.hpp>
 #include <cstdint>
@@ -17,18 +17,29 @@ struct TrialArgs {
   std::vector<std::string> sets;
   std::string out;
   bool resume = false;
+  std::string shard;  // "K/N"; empty = from SLURM_ARRAY_TASK_ID / SLURM_ARRAY_TASK_COUNT, else 0/1
 };
 
-/// Adds --trials, --seed, --jobs, --set, --out and --resume to `cmd`.
+/// Adds --trials, --seed, --jobs, --set, --out, --resume and --shard to `cmd`.
 void add_trial_options(CLI::App* cmd, TrialArgs& args, const std::string& default_out);
 
-/// Loads and validates every scenario with the --set overrides applied.
-std::vector<Scenario> load_scenarios(const std::vector<std::string>& paths,
-                                     const std::vector<std::string>& sets);
+/// Loads and validates every scenario once per parameter set (the --set
+/// overrides first, then the set's values). An empty `param_sets` means one
+/// variant per scenario with no swept parameters.
+std::vector<ScenarioVariant> load_variants(const std::vector<std::string>& paths,
+                                           const std::vector<std::string>& sets,
+                                           const std::vector<nlohmann::json>& param_sets);
+
+/// The Cartesian product of `--grid key=v1,v2,...` arguments, in argument order.
+std::vector<nlohmann::json> grid_product(const std::vector<std::string>& grids);
+
+/// Parses "K/N", or takes the shard from Slurm's array variables when `text` is empty.
+std::pair<int, int> parse_shard(const std::string& text);
 
 /// Runs the batch, prints the table and where the files went; returns the exit code.
-int run_and_report(const std::vector<Scenario>& scenarios, const std::vector<std::string>& planners,
-                   const TrialArgs& args, const std::string& command_line);
+int run_and_report(const std::vector<ScenarioVariant>& variants,
+                   const std::vector<std::string>& planners, const TrialArgs& args,
+                   const nlohmann::json& describe);
 
 /// The command line as one string, for provenance.
 std::string joined_command_line();

@@ -1,0 +1,128 @@
+// End-to-end tests of build/ranav: exit codes, result files, determinism
+// across --jobs, --resume.
+#include <catch2/catch.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+
+#include "metrics/results_io.hpp"
+
+namespace fs = std::filesystem;
+using namespace ranav;
+
+namespace {
+struct RunResult {
+  int code;
+  std::string out;
+};
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("ranav_cli_test_" + name);
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+RunResult ranav(const std::string& args) {
+  const fs::path log = fs::temp_directory_path() / "ranav_cli_test_output.txt";
+  const std::string cmd = std::string("cd ") + RANAV_SOURCE_DIR + " && " + RANAV_BINARY + " " +
+                          args + " > " + log.string() + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  std::ifstream in(log);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ss.str()};
+}
+
+/// Records without their timing fields (names containing "ms" or "wall").
+std::string deterministic_part(const fs::path& jsonl) {
+  std::string out;
+  for (const auto& r : read_trials_jsonl(jsonl.string(), false)) {
+    nlohmann::json j = to_json(r);
+    for (auto it = j.begin(); it != j.end();) {
+      if (it.key().find("ms") != std::string::npos || it.key().find("wall") != std::string::npos)
+        it = j.erase(it);
+      else
+        ++it;
+    }
+    out += j.dump() + "\n";
+  }
+  return out;
+}
+
+const char* kSample = "scenarios/sample_standing_person.json";
+}  // namespace
+
+TEST_CASE("ranav run writes the records, summary, table and provenance") {
+  const fs::path dir = scratch("run");
+  const RunResult r = ranav(std::string("run ") + kSample + " --planner straight --trials 3 --out " + dir.string());
+  INFO(r.out);
+  REQUIRE(r.code == 0);
+  CHECK(r.out.find("straight") != std::string::npos);
+  CHECK(read_trials_jsonl((dir / "trials.jsonl").string(), false).size() == 3);
+  for (const char* f : {"summary.csv", "table.md", "provenance.json"}) CHECK(fs::exists(dir / f));
+  std::ifstream prov(dir / "provenance.json");
+  const auto p = nlohmann::json::parse(prov);
+  CHECK(p.at("master_seed") == 1);
+  CHECK(p.at("config_hash").get<std::string>().size() == 16);
+}
+
+TEST_CASE("records are identical for --jobs 1 and --jobs 2") {
+  const fs::path a = scratch("jobs1"), b = scratch("jobs2");
+  const std::string common = std::string("bench --scenarios ") + kSample +
+                             ",scenarios/sample_walkers.json --planners straight --trials 4 --out ";
+  REQUIRE(ranav(common + a.string() + " --jobs 1").code == 0);
+  REQUIRE(ranav(common + b.string() + " --jobs 2").code == 0);
+  const std::string ra = deterministic_part(a / "trials.jsonl");
+  CHECK(!ra.empty());
+  CHECK(ra == deterministic_part(b / "trials.jsonl"));
+}
+
+TEST_CASE("--resume keeps finished trials and runs each missing one once") {
+  const fs::path dir = scratch("resume");
+  const std::string base = std::string("run ") + kSample + " --planner straight --out " + dir.string();
+  REQUIRE(ranav(base + " --trials 2").code == 0);
+  const auto first = read_trials_jsonl((dir / "trials.jsonl").string(), false);
+  // Simulate a run killed while writing: a truncated line at the end.
+  { std::ofstream(dir / "trials.jsonl", std::ios::app) << "{\"scenario\": \"trunc"; }
+  const RunResult r = ranav(base + " --trials 4 --resume");
+  INFO(r.out);
+  REQUIRE(r.code == 0);
+  const auto all = read_trials_jsonl((dir / "trials.jsonl").string(), false);
+  REQUIRE(all.size() == 4);
+  for (int t = 0; t < 4; ++t) CHECK(all[t].trial == t);
+  CHECK(all[0].trajectory_hash == first[0].trajectory_hash);
+  CHECK(all[1].trajectory_hash == first[1].trajectory_hash);
+}
+
+TEST_CASE("bad input exits with code 2 and a message naming the problem") {
+  const fs::path dir = scratch("bad");
+  struct Case {
+    std::string args;
+    std::string expect;
+  };
+  const std::vector<Case> cases = {
+      {std::string("run ") + kSample + " --planner stright --trials 1 --out " + dir.string(), "straight"},
+      {std::string("run ") + kSample + " --trials 1 --set robot.v_maxx=3 --out " + dir.string(), "v_max"},
+      {std::string("run ") + kSample + " --trials 1 --set robot.v_max=-1 --out " + dir.string(), "/robot/v_max"},
+      {"run does/not/exist.json --trials 1", "does/not/exist.json"},
+      {std::string("run ") + kSample + " --trials 1 --out " + (dir / "file").string() + "/sub", "file"},
+      {"run", "scenario"},
+      {"frobnicate", "frobnicate"},
+  };
+  std::ofstream(dir / "file") << "x";
+  for (const auto& c : cases) {
+    const RunResult r = ranav(c.args);
+    INFO(c.args << "\n" << r.out);
+    CHECK(r.code == 2);
+    CHECK(r.out.find(c.expect) != std::string::npos);
+  }
+}
+
+TEST_CASE("ranav planners lists every planner with its parameters") {
+  const RunResult r = ranav("planners");
+  REQUIRE(r.code == 0);
+  CHECK(r.out.find("straight") != std::string::npos);
+}
