@@ -10,6 +10,7 @@
 
 #include "common/geometry.hpp"
 #include "common/params.hpp"
+#include "common/rng.hpp"
 #include "sensing/scan.hpp"
 #include "trajectory/trajectory.hpp"
 
@@ -57,6 +58,10 @@ struct PlanResult {
 class Planner {
  public:
   virtual ~Planner() = default;
+  /// Called once before reset() with the trial's own random stream,
+  /// RandomStream(seed, scenario, trial, "planner:" + name); the only source of
+  /// randomness a planner may use.
+  virtual void set_random_stream(const RandomStream& stream) {}
   /// Called once before the first plan() with the trial's start and goal.
   virtual void reset(const RobotState& start, const Vec2& goal, const RobotLimits& limits) {}
   /// Planning calls per simulated second.
