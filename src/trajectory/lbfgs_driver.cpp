@@ -1,0 +1,103 @@
+#include "trajectory/lbfgs_driver.hpp"
+
+#include <LBFGS.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace ranav {
+
+namespace {
+
+// Thrown from inside the functor to leave LBFGS++'s minimize(); private so
+// that no other exception is mistaken for it.
+struct StopRequested {};
+struct NonFiniteValue {};
+
+class GuardedFunctor {
+ public:
+  GuardedFunctor(const LbfgsObjective& f, LbfgsOutcome& out, Eigen::VectorXd& best_x)
+      : f_(f), out_(out), best_x_(best_x) {}
+
+  double operator()(const Eigen::VectorXd& x, Eigen::VectorXd& grad) {
+    bool stop = false;
+    const double fx = f_(x, grad, stop);
+    ++out_.evaluations;
+    if (!std::isfinite(fx) || !grad.allFinite()) throw NonFiniteValue{};
+    if (!have_best_ || fx < out_.f_best) {
+      out_.f_best = fx;
+      best_x_ = x;
+      have_best_ = true;
+    }
+    if (stop) {
+      out_.stop_x = x;
+      throw StopRequested{};
+    }
+    return fx;
+  }
+
+ private:
+  const LbfgsObjective& f_;
+  LbfgsOutcome& out_;
+  Eigen::VectorXd& best_x_;
+  bool have_best_ = false;
+};
+
+}  // namespace
+
+const char* to_string(LbfgsStatus s) {
+  switch (s) {
+    case LbfgsStatus::Converged: return "converged";
+    case LbfgsStatus::MaxIterations: return "max_iterations";
+    case LbfgsStatus::LineSearchFailed: return "line_search_failed";
+    case LbfgsStatus::NotDescent: return "not_descent";
+    case LbfgsStatus::EarlyStop: return "early_stop";
+    case LbfgsStatus::NonFinite: return "non_finite";
+    case LbfgsStatus::InvalidSettings: return "invalid_settings";
+  }
+  return "unknown";
+}
+
+LbfgsOutcome run_lbfgs(const LbfgsObjective& f, Eigen::VectorXd& x, const LbfgsSettings& s) {
+  LbfgsOutcome out;
+  // The solver keeps a reference to its parameters: they live in this frame,
+  // which outlives the solver.
+  LBFGSpp::LBFGSParam<double> param;
+  param.m = s.memory;
+  param.max_iterations = s.max_iterations;
+  param.epsilon = s.epsilon;
+  param.epsilon_rel = s.epsilon_rel;
+  param.max_linesearch = s.max_linesearch;
+  param.ftol = s.ftol;
+  param.wolfe = s.wolfe;
+  param.linesearch = LBFGSpp::LBFGS_LINESEARCH_BACKTRACKING_STRONG_WOLFE;
+
+  Eigen::VectorXd best_x = x;
+  GuardedFunctor functor(f, out, best_x);
+  try {
+    LBFGSpp::LBFGSSolver<double, LBFGSpp::LineSearchNocedalWright> solver(param);
+    double fx = 0.0;
+    Eigen::VectorXd work = x;
+    out.iterations = solver.minimize(functor, work, fx);
+    out.status = (s.max_iterations > 0 && out.iterations >= s.max_iterations)
+                     ? LbfgsStatus::MaxIterations
+                     : LbfgsStatus::Converged;
+  } catch (const StopRequested&) {
+    out.status = LbfgsStatus::EarlyStop;
+  } catch (const NonFiniteValue&) {
+    out.status = LbfgsStatus::NonFinite;
+  } catch (const std::invalid_argument& e) {
+    out.status = LbfgsStatus::InvalidSettings;
+    out.message = e.what();
+  } catch (const std::logic_error& e) {
+    out.status = LbfgsStatus::NotDescent;
+    out.message = e.what();
+  } catch (const std::runtime_error& e) {
+    out.status = LbfgsStatus::LineSearchFailed;
+    out.message = e.what();
+  }
+  if (out.evaluations > 0) x = best_x;
+  return out;
+}
+
+}  // namespace ranav
