@@ -1,0 +1,171 @@
+#include "risk/risk_grid_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "common/error.hpp"
+
+namespace ranav {
+
+RiskGridMap::RiskGridMap(int width, int height, double resolution, const Vec2& origin,
+                         RiskParams params)
+    : params_(std::move(params)) {
+  params_.validate();
+  if (width <= 0 || height <= 0 || !(resolution > 0.0))
+    throw InputError("risk grid: size " + std::to_string(width) + "x" + std::to_string(height) +
+                     " at resolution " + std::to_string(resolution) + " is not a valid grid");
+  samples_ = Grid2D<RiskSample>(width, height, resolution, origin);
+}
+
+RiskGridMap RiskGridMap::covering(const Vec2& lo, const Vec2& hi, RiskParams params) {
+  const double res = params.resolution;
+  const int w = std::max(1, static_cast<int>(std::ceil((hi.x() - lo.x()) / res)));
+  const int h = std::max(1, static_cast<int>(std::ceil((hi.y() - lo.y()) / res)));
+  return RiskGridMap(w, h, res, lo, std::move(params));
+}
+
+CellWindow RiskGridMap::window_of(const SourceRisk& m) const {
+  CellWindow w;
+  const SupportBox b = m.support(params_.cutoff_epsilon);
+  if (b.empty) return w;
+  const double res = samples_.resolution();
+  const Vec2& o = samples_.origin();
+  // Cells whose centres o + (i + 1/2) res lie in [lo, hi].
+  const double fx0 = std::ceil((b.lo.x() - o.x()) / res - 0.5);
+  const double fy0 = std::ceil((b.lo.y() - o.y()) / res - 0.5);
+  const double fx1 = std::floor((b.hi.x() - o.x()) / res - 0.5);
+  const double fy1 = std::floor((b.hi.y() - o.y()) / res - 0.5);
+  // Clamp in double first: a far-away source must not overflow int.
+  const double wmax = samples_.width() - 1, hmax = samples_.height() - 1;
+  w.x0 = static_cast<int>(std::clamp(fx0, 0.0, wmax + 1));
+  w.y0 = static_cast<int>(std::clamp(fy0, 0.0, hmax + 1));
+  w.x1 = static_cast<int>(std::clamp(fx1, -1.0, wmax));
+  w.y1 = static_cast<int>(std::clamp(fy1, -1.0, hmax));
+  return w;
+}
+
+void RiskGridMap::recompute(const CellWindow& w) {
+  if (w.empty()) return;
+  std::vector<const Slot*> touching;
+  for (const auto& s : slots_)
+    if (s.alive && s.window.intersects(w)) touching.push_back(&s);
+  for (int y = w.y0; y <= w.y1; ++y) {
+    for (int x = w.x0; x <= w.x1; ++x) {
+      const Vec2 p = samples_.cell_center({x, y});
+      double r = 0.0;
+      Vec2 g = Vec2::Zero();
+      for (const Slot* s : touching) {
+        if (!s->window.contains(x, y)) continue;
+        Vec2 gi;
+        r += s->model.value_and_gradient(p, &gi);  // eq. 7
+        g += gi;                                   // eq. 8
+      }
+      auto& cell = samples_(x, y);
+      cell.risk = r;
+      cell.gradient = g;
+    }
+  }
+}
+
+void RiskGridMap::check_id(int id, const char* what) const {
+  if (id < 0 || id >= static_cast<int>(slots_.size()) || !slots_[id].alive)
+    throw InputError(std::string("risk grid: ") + what + " of unknown source id " +
+                     std::to_string(id));
+}
+
+int RiskGridMap::add_source(const RiskSource& s) {
+  Slot slot;
+  slot.alive = true;
+  slot.source = s;
+  slot.model = SourceRisk(s, params_);
+  slot.window = window_of(slot.model);
+  slots_.push_back(slot);
+  recompute(slots_.back().window);
+  return static_cast<int>(slots_.size()) - 1;
+}
+
+void RiskGridMap::update_source(int id, const RiskSource& s) {
+  check_id(id, "update");
+  Slot& slot = slots_[id];
+  const CellWindow old = slot.window;
+  slot.source = s;
+  slot.model = SourceRisk(s, params_);
+  slot.window = window_of(slot.model);
+  recompute(old);
+  recompute(slot.window);
+}
+
+void RiskGridMap::remove_source(int id) {
+  check_id(id, "removal");
+  Slot& slot = slots_[id];
+  slot.alive = false;
+  recompute(slot.window);
+  slot.window = CellWindow();
+}
+
+void RiskGridMap::rebuild() {
+  CellWindow all;
+  all.x0 = 0;
+  all.y0 = 0;
+  all.x1 = samples_.width() - 1;
+  all.y1 = samples_.height() - 1;
+  recompute(all);
+}
+
+bool RiskGridMap::alive(int id) const {
+  return id >= 0 && id < static_cast<int>(slots_.size()) && slots_[id].alive;
+}
+
+const RiskSource& RiskGridMap::source(int id) const {
+  check_id(id, "lookup");
+  return slots_[id].source;
+}
+
+CellWindow RiskGridMap::window(int id) const {
+  check_id(id, "window");
+  return slots_[id].window;
+}
+
+namespace {
+// Bilinear weights between cell centres along one axis, clamped to the grid.
+void axis_weights(double u, int n, int* i0, int* i1, double* t) {
+  if (u <= 0.0 || n == 1) {
+    *i0 = *i1 = 0;
+    *t = 0.0;
+    return;
+  }
+  if (u >= n - 1) {
+    *i0 = *i1 = n - 1;
+    *t = 0.0;
+    return;
+  }
+  *i0 = static_cast<int>(std::floor(u));
+  *i1 = *i0 + 1;
+  *t = u - *i0;
+}
+}  // namespace
+
+double RiskGridMap::risk_at(const Vec2& p) const {
+  const double res = samples_.resolution();
+  int x0, x1, y0, y1;
+  double tx, ty;
+  axis_weights((p.x() - samples_.origin().x()) / res - 0.5, samples_.width(), &x0, &x1, &tx);
+  axis_weights((p.y() - samples_.origin().y()) / res - 0.5, samples_.height(), &y0, &y1, &ty);
+  const double a = samples_(x0, y0).risk * (1.0 - tx) + samples_(x1, y0).risk * tx;
+  const double b = samples_(x0, y1).risk * (1.0 - tx) + samples_(x1, y1).risk * tx;
+  return a * (1.0 - ty) + b * ty;
+}
+
+Vec2 RiskGridMap::gradient_at(const Vec2& p) const {
+  const double res = samples_.resolution();
+  int x0, x1, y0, y1;
+  double tx, ty;
+  axis_weights((p.x() - samples_.origin().x()) / res - 0.5, samples_.width(), &x0, &x1, &tx);
+  axis_weights((p.y() - samples_.origin().y()) / res - 0.5, samples_.height(), &y0, &y1, &ty);
+  const Vec2 a = samples_(x0, y0).gradient * (1.0 - tx) + samples_(x1, y0).gradient * tx;
+  const Vec2 b = samples_(x0, y1).gradient * (1.0 - tx) + samples_(x1, y1).gradient * tx;
+  return a * (1.0 - ty) + b * ty;
+}
+
+}  // namespace ranav

@@ -1,0 +1,99 @@
+// The unified risk field (eq. 7) and its analytic gradient (eq. 8) sampled at
+// the cell centres of a Grid2D, so that a search looks them up in O(1).
+//
+// Each source writes only into its window: the cells whose centres lie in the
+// box outside which that source's risk bound is below params.cutoff_epsilon
+// (so a cell's value differs from the exact field by less than cutoff_epsilon
+// per source that does not reach it). Adding, changing or removing a source
+// recomputes only the cells of its old and new windows, each cell as the sum
+// over the sources whose windows contain it in ascending source id: the same
+// operations in the same order as a full rebuild, so the two agree bit for bit.
+#pragma once
+#include <vector>
+
+#include "common/geometry.hpp"
+#include "common/grid.hpp"
+#include "risk/risk_params.hpp"
+#include "risk/risk_source.hpp"
+#include "risk/source_risk.hpp"
+
+namespace ranav {
+
+/// R and grad R at one cell centre.
+struct RiskSample {
+  double risk = 0.0;
+  Vec2 gradient = Vec2::Zero();
+};
+
+/// An inclusive rectangle of cells; empty when x1 < x0 or y1 < y0.
+struct CellWindow {
+  int x0 = 0, y0 = 0, x1 = -1, y1 = -1;
+  bool empty() const { return x1 < x0 || y1 < y0; }
+  bool contains(int x, int y) const { return x >= x0 && x <= x1 && y >= y0 && y <= y1; }
+  bool intersects(const CellWindow& o) const {
+    return !empty() && !o.empty() && x0 <= o.x1 && o.x0 <= x1 && y0 <= o.y1 && o.y0 <= y1;
+  }
+};
+
+/// A rasterised, incrementally updated risk field.
+class RiskGridMap {
+ public:
+  RiskGridMap() = default;
+  /// A width x height grid of `resolution` m cells with its lower-left corner at `origin`.
+  RiskGridMap(int width, int height, double resolution, const Vec2& origin,
+              RiskParams params = RiskParams());
+  /// A grid covering [lo, hi] at params.resolution.
+  static RiskGridMap covering(const Vec2& lo, const Vec2& hi, RiskParams params = RiskParams());
+
+  /// Adds a source and rasterises its window; returns its id (ids count up from 0).
+  int add_source(const RiskSource& s);
+  /// Replaces source `id` (e.g. it moved) and re-rasterises its old and new windows.
+  void update_source(int id, const RiskSource& s);
+  /// Removes source `id` and re-rasterises its window.
+  void remove_source(int id);
+  /// Recomputes every cell from the live sources.
+  void rebuild();
+
+  /// R at a cell (O(1)).
+  double risk(const Cell& c) const { return samples_[c].risk; }
+  /// grad R at a cell (O(1)).
+  const Vec2& gradient(const Cell& c) const { return samples_[c].gradient; }
+  /// The sample at a flat cell index (O(1)).
+  const RiskSample& sample(size_t index) const { return samples_.at_index(index); }
+  /// R at a world point, bilinear between cell centres (clamped at the border).
+  double risk_at(const Vec2& p) const;
+  /// grad R at a world point, bilinear interpolation of the analytic cell gradients.
+  Vec2 gradient_at(const Vec2& p) const;
+
+  const Grid2D<RiskSample>& samples() const { return samples_; }
+  int width() const { return samples_.width(); }
+  int height() const { return samples_.height(); }
+  double resolution() const { return samples_.resolution(); }
+  const Vec2& origin() const { return samples_.origin(); }
+  const RiskParams& params() const { return params_; }
+  /// True while source `id` exists.
+  bool alive(int id) const;
+  /// Source `id` as last set.
+  const RiskSource& source(int id) const;
+  /// The cells source `id` writes into.
+  CellWindow window(int id) const;
+  /// Number of ids handed out (live and removed).
+  int id_count() const { return static_cast<int>(slots_.size()); }
+
+ private:
+  struct Slot {
+    bool alive = false;
+    RiskSource source;
+    SourceRisk model;
+    CellWindow window;
+  };
+  CellWindow window_of(const SourceRisk& m) const;
+  void recompute(const CellWindow& w);
+  void check_id(int id, const char* what) const;
+
+  RiskParams params_;
+  Grid2D<RiskSample> samples_;
+  std::vector<Slot> slots_;
+};
+
+}  // namespace ranav

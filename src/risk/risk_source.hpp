@@ -1,0 +1,20 @@
+// One obstacle as the risk model sees it: where it is, how big and how turned,
+// how it moves, what it is and which of the paper's types it belongs to.
+#pragma once
+#include "common/geometry.hpp"
+#include "risk/obstacle_type.hpp"
+#include "scenario/scenario.hpp"  // SemanticClass only (an enum: no link dependency)
+
+namespace ranav {
+
+/// The description of one risk source (an obstacle) in world coordinates.
+struct RiskSource {
+  Vec2 position = Vec2::Zero();                // centre mu (m)
+  Vec2 half_extent = Vec2(0.5, 0.5);           // half size along the obstacle's own x and y (m)
+  double yaw = 0.0;                            // rotation of the obstacle's x axis from world +x (rad)
+  Vec2 velocity = Vec2::Zero();                // m/s; used by Type II only
+  SemanticClass cls = SemanticClass::Unknown;  // semantic class (weight k per class)
+  ObstacleType type = ObstacleType::I_Static;  // paper's type (model and weight per type)
+};
+
+}  // namespace ranav
