@@ -1,26 +1,33 @@
 #include "baselines/dstar/dstar_lite.hpp"
 
 #include <algorithm>
-#include <limits>
 #include <stdexcept>
 
 namespace ranav {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+const OctileCost kInfCost = OctileCost::infinity();
+constexpr OctileCost kStraight{1, 0};
+constexpr OctileCost kDiagonal{0, 1};
+
+// c(s, s') of move k in cells (the resolution is applied to the reported cost).
+inline const OctileCost& step(int k) { return kGridMoves[k].diagonal ? kDiagonal : kStraight; }
 
 template <class A, class B>
 bool key_less(const A& a, const B& b) {
-  return a.k1 < b.k1 || (a.k1 == b.k1 && a.k2 < b.k2);
+  const int c = compare(a.k1, b.k1);
+  return c < 0 || (c == 0 && a.k2 < b.k2);
 }
 
 // Heap order for std::push_heap: smaller [k1; k2] first, ties by smaller index.
 struct LowerPriority {
   template <class E>
   bool operator()(const E& a, const E& b) const {
-    if (a.k1 != b.k1) return a.k1 > b.k1;
-    if (a.k2 != b.k2) return a.k2 > b.k2;
+    const int c1 = compare(a.k1, b.k1);
+    if (c1 != 0) return c1 > 0;
+    const int c2 = compare(a.k2, b.k2);
+    if (c2 != 0) return c2 > 0;
     return a.index > b.index;
   }
 };
@@ -33,19 +40,20 @@ DStarLite::DStarLite(const Grid2D<uint8_t>& grid, Cell start, Cell goal, CellRul
   if (!grid_.in_bounds(start) || !grid_.in_bounds(goal))
     throw std::invalid_argument("DStarLite: start or goal outside the grid");
   const size_t n = grid_.size();
-  g_.assign(n, kInf);
-  rhs_.assign(n, kInf);
-  key_.assign(n, Key{kInf, kInf});
+  g_.assign(n, kInfCost);
+  rhs_.assign(n, kInfCost);
+  key_.assign(n, Key{kInfCost, kInfCost});
   in_queue_.assign(n, 0);
   touched_stamp_.assign(n, 0);
   const uint32_t gi = static_cast<uint32_t>(grid_.index(goal_));
-  rhs_[gi] = 0.0;
+  rhs_[gi] = OctileCost{};
   queue_insert(gi, calculate_key(gi));
 }
 
+// CalculateKey: [min(g, rhs) + h(s_start, s) + k_m; min(g, rhs)].
 DStarLite::Key DStarLite::calculate_key(uint32_t s) const {
-  const double m = std::min(g_[s], rhs_[s]);
-  return {m + graph().heuristic(start_, grid_.cell_of(s)) + km_, m};
+  const OctileCost m = std::min(g_[s], rhs_[s]);
+  return {m + octile_exact(start_, grid_.cell_of(s)) + km_, m};
 }
 
 void DStarLite::queue_insert(uint32_t u, const Key& k) {
@@ -72,20 +80,21 @@ bool DStarLite::queue_top(QueueEntry& top) {
 // old one goes stale because its key no longer matches key_[u].
 void DStarLite::update_vertex(uint32_t u) {
   if (g_[u] != rhs_[u]) {
-    queue_insert(u, calculate_key(u));
+    const Key k = calculate_key(u);
+    if (!in_queue_[u] || key_[u].k1 != k.k1 || key_[u].k2 != k.k2) queue_insert(u, k);
   } else if (in_queue_[u]) {
     in_queue_[u] = 0;
   }
 }
 
 // min_{s' in Succ(s)} c(s, s') + g(s').
-double DStarLite::min_successor_cost(uint32_t s) const {
+OctileCost DStarLite::min_successor_cost(uint32_t s) const {
   const GridGraph gr = graph();
   const Cell c = grid_.cell_of(s);
-  double best = kInf;
+  OctileCost best = kInfCost;
   for (int k = 0; k < 8; ++k) {
     if (!gr.can_move(c.x, c.y, k)) continue;
-    const double v = gr.step_cost(k) + g_[grid_.index(c.x + kGridMoves[k].dx, c.y + kGridMoves[k].dy)];
+    const OctileCost v = step(k) + g_[grid_.index(c.x + kGridMoves[k].dx, c.y + kGridMoves[k].dy)];
     if (v < best) best = v;
   }
   return best;
@@ -95,7 +104,7 @@ double DStarLite::min_successor_cost(uint32_t s) const {
 // any key is computed after the start has moved.
 void DStarLite::sync_key_modifier() {
   if (last_ == start_) return;
-  km_ += graph().heuristic(last_, start_);
+  km_ = km_ + octile_exact(last_, start_);
   last_ = start_;
 }
 
@@ -159,16 +168,16 @@ SearchStatus DStarLite::compute_shortest_path(long& expansions) {
       for (int k = 0; k < 8; ++k) {
         if (!gr.can_move(uc.x, uc.y, k)) continue;  // c(s, u) = c(u, s): the grid graph is symmetric
         const uint32_t s = static_cast<uint32_t>(grid_.index(uc.x + kGridMoves[k].dx, uc.y + kGridMoves[k].dy));
-        if (s != gi) rhs_[s] = std::min(rhs_[s], gr.step_cost(k) + g_[u]);
+        if (s != gi) rhs_[s] = std::min(rhs_[s], step(k) + g_[u]);
         update_vertex(s);
       }
     } else {
-      const double g_old = g_[u];
-      g_[u] = kInf;
+      const OctileCost g_old = g_[u];
+      g_[u] = kInfCost;
       for (int k = 0; k < 8; ++k) {
         if (!gr.can_move(uc.x, uc.y, k)) continue;
         const uint32_t s = static_cast<uint32_t>(grid_.index(uc.x + kGridMoves[k].dx, uc.y + kGridMoves[k].dy));
-        if (s != gi && rhs_[s] == gr.step_cost(k) + g_old) rhs_[s] = min_successor_cost(s);
+        if (s != gi && rhs_[s] == step(k) + g_old) rhs_[s] = min_successor_cost(s);
         update_vertex(s);
       }
       // rhs(u) depends on its successors only, so it is still exact.
@@ -190,38 +199,38 @@ GridPath DStarLite::replan() {
     return result;
   }
   const uint32_t si = static_cast<uint32_t>(grid_.index(start_));
-  if (rhs_[si] == kInf && start_ != goal_) return result;
+  if (rhs_[si].is_inf() && start_ != goal_) return result;
 
   // Follow argmin c(s, s') + g(s'); a walk longer than the grid means the
   // search state is broken, which is reported as no path rather than a loop.
   Cell c = start_;
   result.cells.push_back(c);
-  double cost = 0.0;
+  OctileCost cost;
   while (c != goal_) {
     if (result.cells.size() > grid_.size()) {
       result.cells.clear();
       return result;
     }
-    double best = kInf;
+    OctileCost best = kInfCost;
     int best_k = -1;
     for (int k = 0; k < 8; ++k) {
       if (!gr.can_move(c.x, c.y, k)) continue;
-      const double v = gr.step_cost(k) + g_[grid_.index(c.x + kGridMoves[k].dx, c.y + kGridMoves[k].dy)];
+      const OctileCost v = step(k) + g_[grid_.index(c.x + kGridMoves[k].dx, c.y + kGridMoves[k].dy)];
       if (v < best) {
         best = v;
         best_k = k;
       }
     }
-    if (best_k < 0 || best == kInf) {
+    if (best_k < 0) {
       result.cells.clear();
       return result;
     }
-    cost += gr.step_cost(best_k);
+    cost = cost + step(best_k);
     c = Cell{c.x + kGridMoves[best_k].dx, c.y + kGridMoves[best_k].dy};
     result.cells.push_back(c);
   }
   result.status = SearchStatus::Found;
-  result.cost = cost;
+  result.cost = cost.value() * grid_.resolution();
   return result;
 }
 

@@ -6,7 +6,8 @@
 // survive a moving start: after update_cells() and/or move_start(), replan()
 // repairs only the part of the search the changes invalidate.
 //
-// Deterministic: the queue pops the smallest key [k1; k2] (the paper's
+// Costs and keys are exact (octile_cost.hpp), so the stopping test compares
+// keys exactly as the paper assumes. Deterministic: the queue pops the smallest key [k1; k2] (the paper's
 // lexicographic order), ties by smaller cell index; the path follows
 // argmin_{s'} c(s, s') + g(s') with ties to the first move in kGridMoves order.
 #pragma once
@@ -15,6 +16,7 @@
 
 #include "baselines/astar/grid_graph.hpp"
 #include "baselines/astar/grid_path.hpp"
+#include "baselines/dstar/octile_cost.hpp"
 #include "common/params.hpp"
 
 namespace ranav {
@@ -56,12 +58,12 @@ class DStarLite {
 
  private:
   struct Key {
-    double k1;
-    double k2;
+    OctileCost k1;
+    OctileCost k2;
   };
   struct QueueEntry {
-    double k1;
-    double k2;
+    OctileCost k1;
+    OctileCost k2;
     uint32_t index;
   };
 
@@ -70,7 +72,7 @@ class DStarLite {
   void update_vertex(uint32_t u);
   void queue_insert(uint32_t u, const Key& k);
   bool queue_top(QueueEntry& top);  // drops stale entries; false when empty
-  double min_successor_cost(uint32_t s) const;
+  OctileCost min_successor_cost(uint32_t s) const;
   void sync_key_modifier();
   SearchStatus compute_shortest_path(long& expansions);
 
@@ -80,9 +82,9 @@ class DStarLite {
   Cell start_;
   Cell goal_;
   Cell last_;  // s_last of the paper: the start when k_m was last updated
-  double km_ = 0.0;
-  std::vector<double> g_;
-  std::vector<double> rhs_;
+  OctileCost km_;
+  std::vector<OctileCost> g_;
+  std::vector<OctileCost> rhs_;
   std::vector<Key> key_;           // the key each queued vertex is queued with
   std::vector<uint8_t> in_queue_;
   std::vector<QueueEntry> queue_;  // binary heap with stale entries skipped on pop
