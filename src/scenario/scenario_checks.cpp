@@ -1,0 +1,160 @@
+#include "scenario/scenario_checks.hpp"
+
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "common/params.hpp"
+#include "scenario/randomize.hpp"
+
+namespace ranav {
+
+namespace {
+
+/// Shorter polygon edges are welded away by Box2D (its linear slop is 5 mm).
+constexpr double kMinPolygonEdge = 0.01;
+/// Turns smaller than this (|cross| of unit edges) count as collinear.
+constexpr double kCollinearSine = 1e-9;
+
+std::string num(double x) {
+  std::ostringstream os;
+  os << x;
+  return os.str();
+}
+
+std::string point_text(const Vec2& p) { return "[" + num(p.x()) + ", " + num(p.y()) + "]"; }
+
+void check_inside(const Scenario& s, const Vec2& p, const std::string& ptr,
+                  std::vector<SchemaError>& out) {
+  const double r = s.robot.radius;
+  if (p.x() < s.bounds_min.x() + r || p.x() > s.bounds_max.x() - r ||
+      p.y() < s.bounds_min.y() + r || p.y() > s.bounds_max.y() - r)
+    out.push_back({ptr, point_text(p) + " is not inside the bounds " + point_text(s.bounds_min) +
+                            " to " + point_text(s.bounds_max) + " by the robot radius " + num(r)});
+}
+
+void check_randomization(const Scenario& s, size_t i, std::vector<SchemaError>& out,
+                         std::map<std::string, size_t>& seen) {
+  const Randomization& r = s.randomize[i];
+  const std::string ptr = "/randomize/" + std::to_string(i);
+  const Obstacle* o = nullptr;
+  std::vector<std::string> ids;
+  for (const auto& ob : s.obstacles) {
+    ids.push_back(ob.id);
+    if (ob.id == r.obstacle) o = &ob;
+  }
+  if (!o) {
+    const std::string hint = did_you_mean(r.obstacle, ids);
+    out.push_back({ptr + "/obstacle", "no obstacle has id '" + r.obstacle + "'" +
+                                          (hint.empty() ? "" : " (did you mean '" + hint + "'?)")});
+    return;
+  }
+  const std::string problem = randomization_problem(*o, r.field);
+  if (!problem.empty()) {
+    out.push_back({ptr + "/field", "'" + r.field + "' does not apply: " + problem});
+    return;
+  }
+  const std::string key = r.obstacle + "/" + r.field;
+  auto [it, fresh] = seen.emplace(key, i);
+  if (!fresh)
+    out.push_back({ptr, "'" + r.field + "' of '" + r.obstacle + "' is already drawn by /randomize/" +
+                            std::to_string(it->second)});
+  FieldRange range;
+  randomizable_field_range(r.field, range);
+  const std::string range_text = "[" + num(range.lo) + ", " + num(range.hi) + "]";
+  auto outside = [&](double x) { return x < range.lo || x > range.hi; };
+  switch (r.dist) {
+    case Randomization::Dist::Uniform:
+      if (r.a > r.b)
+        out.push_back({ptr + "/uniform", "low " + num(r.a) + " is above high " + num(r.b)});
+      else if (outside(r.a) || outside(r.b))
+        out.push_back({ptr + "/uniform", "[" + num(r.a) + ", " + num(r.b) + "] is not inside the valid range " +
+                                             range_text + " of " + r.field});
+      break;
+    case Randomization::Dist::Normal:
+      if (r.b < 0)
+        out.push_back({ptr + "/normal/1", "standard deviation " + num(r.b) + " is negative"});
+      else if (outside(r.a))
+        out.push_back({ptr + "/normal/0", "mean " + num(r.a) + " is outside the valid range " +
+                                              range_text + " of " + r.field});
+      break;
+    case Randomization::Dist::Choice:
+      for (size_t k = 0; k < r.choices.size(); ++k)
+        if (outside(r.choices[k]))
+          out.push_back({ptr + "/choice/" + std::to_string(k),
+                         num(r.choices[k]) + " is outside the valid range " + range_text + " of " + r.field});
+      break;
+  }
+}
+
+}  // namespace
+
+double signed_area(const std::vector<Vec2>& v) {
+  double a = 0.0;
+  for (size_t i = 0; i < v.size(); ++i) a += cross2(v[i], v[(i + 1) % v.size()]);
+  return 0.5 * a;
+}
+
+std::string convexity_problem(const std::vector<Vec2>& v) {
+  const size_t n = v.size();
+  if (n < 3) return "a polygon needs at least 3 vertices";
+  for (size_t i = 0; i < n; ++i)
+    if ((v[(i + 1) % n] - v[i]).norm() < kMinPolygonEdge)
+      return "vertices " + std::to_string(i) + " and " + std::to_string((i + 1) % n) +
+             " are closer than " + num(kMinPolygonEdge) + " m";
+  int sign = 0;
+  double turning = 0.0;
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2 e0 = (v[(i + 1) % n] - v[i]).normalized();
+    const Vec2 e1 = (v[(i + 2) % n] - v[(i + 1) % n]).normalized();
+    const double c = cross2(e0, e1);
+    const size_t at = (i + 1) % n;
+    if (std::abs(c) < kCollinearSine)
+      return "vertex " + std::to_string(at) + " is collinear with its neighbours (or doubles back)";
+    const int sg = c > 0 ? 1 : -1;
+    if (sign != 0 && sg != sign)
+      return "the polygon is not convex (it turns the other way at vertex " + std::to_string(at) + ")";
+    sign = sg;
+    turning += std::atan2(c, e0.dot(e1));
+  }
+  // All turns one way but more than one full turn: a star that crosses itself.
+  if (std::abs(std::abs(turning) - 2.0 * kPi) > 1e-6)
+    return "the polygon crosses itself";
+  return "";
+}
+
+std::vector<SchemaError> check_scenario_semantics(const Scenario& s) {
+  std::vector<SchemaError> out;
+  if (!(s.bounds_min.x() < s.bounds_max.x()) || !(s.bounds_min.y() < s.bounds_max.y())) {
+    out.push_back({"/bounds", "min " + point_text(s.bounds_min) + " must be below max " +
+                                  point_text(s.bounds_max) + " in x and in y"});
+  } else {
+    check_inside(s, s.robot.start, "/robot/start", out);
+    check_inside(s, s.robot.goal, "/robot/goal", out);
+  }
+  if (s.sensor.resolution_deg > s.sensor.fov_deg)
+    out.push_back({"/sensor/resolution_deg", "is larger than fov_deg " + num(s.sensor.fov_deg)});
+
+  std::map<std::string, size_t> first_index;
+  for (size_t i = 0; i < s.obstacles.size(); ++i) {
+    const Obstacle& o = s.obstacles[i];
+    const std::string ptr = "/obstacles/" + std::to_string(i);
+    auto [it, fresh] = first_index.emplace(o.id, i);
+    if (!fresh)
+      out.push_back({ptr + "/id", "duplicate id '" + o.id + "' (also /obstacles/" +
+                                      std::to_string(it->second) + ")"});
+    if (o.shape.kind == Shape::Kind::Polygon) {
+      const std::string p = convexity_problem(o.shape.vertices);
+      if (!p.empty()) out.push_back({ptr + "/shape/vertices", p});
+    }
+    const Behaviour& b = o.behaviour;
+    if (b.kind != Behaviour::Kind::Stationary && b.motion.end == Motion::End::Loop &&
+        b.motion.waypoints.empty())
+      out.push_back({ptr + "/behaviour/end", "'loop' needs waypoints (a heading has no end)"});
+  }
+  std::map<std::string, size_t> seen;
+  for (size_t i = 0; i < s.randomize.size(); ++i) check_randomization(s, i, out, seen);
+  return out;
+}
+
+}  // namespace ranav
