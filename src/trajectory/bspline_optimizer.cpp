@@ -27,9 +27,12 @@ void BsplineOptimizerParams::describe(ParamTable& t) {
   t.add("lbfgs_memory", lbfgs_memory, "L-BFGS memory", 1, 100);
   t.add("lbfgs_max_iterations", lbfgs_max_iterations, "L-BFGS iterations per (re)start", 1, 100000);
   t.add("lbfgs_epsilon", lbfgs_epsilon,
-        "gradient tolerance of the rebound solve: |g| < eps max(1, |x|)", 0, 1e3);
+        "absolute gradient tolerance of the rebound solve: stop when |g| <= eps", 0, 1e3);
   t.add("lbfgs_epsilon_refine", lbfgs_epsilon_refine,
         "gradient tolerance of the refinement solve", 0, 1e3);
+  t.add("lbfgs_epsilon_rel", lbfgs_epsilon_rel,
+        "also stop when |g| <= eps_rel |x|; EGO's liblbfgs test is |g| < eps max(1, |x|), i.e. "
+        "eps_rel = eps, which depends on where the map's origin is, hence 0 by default", 0, 1e3);
   t.add("lbfgs_max_linesearch", lbfgs_max_linesearch, "line-search trials per iteration", 1, 1000);
   t.add("lbfgs_ftol", lbfgs_ftol, "sufficient-decrease constant of the strong Wolfe search", 1e-12, 0.5);
   t.add("lbfgs_wolfe", lbfgs_wolfe, "curvature constant of the strong Wolfe search", 1e-6, 1 - 1e-9);
@@ -47,7 +50,7 @@ LbfgsSettings BsplineOptimizerParams::lbfgs() const {
   s.memory = lbfgs_memory;
   s.max_iterations = lbfgs_max_iterations;
   s.epsilon = lbfgs_epsilon;
-  s.epsilon_rel = lbfgs_epsilon;
+  s.epsilon_rel = lbfgs_epsilon_rel;
   s.max_linesearch = lbfgs_max_linesearch;
   s.ftol = lbfgs_ftol;
   s.wolfe = lbfgs_wolfe;

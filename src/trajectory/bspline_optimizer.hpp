@@ -34,6 +34,7 @@ struct BsplineOptimizerParams {
   int lbfgs_max_iterations = 200;         // per (re)start
   double lbfgs_epsilon = 0.01;            // rebound solve (EGO)
   double lbfgs_epsilon_refine = 0.001;    // refinement solve (EGO)
+  double lbfgs_epsilon_rel = 0.0;         // |g| <= this x |x| also stops (liblbfgs / EGO: = epsilon)
   int lbfgs_max_linesearch = 20;
   double lbfgs_ftol = 1e-4;
   double lbfgs_wolfe = 0.9;

@@ -14,7 +14,7 @@ struct LbfgsSettings {
   int memory = 16;
   int max_iterations = 200;
   double epsilon = 0.01;      // stop when |g| <= epsilon ...
-  double epsilon_rel = 0.01;  // ... or |g| <= epsilon_rel |x|: liblbfgs's |g| < eps max(1, |x|)
+  double epsilon_rel = 0.0;   // ... or |g| <= epsilon_rel |x| (liblbfgs: = epsilon)
   int max_linesearch = 20;
   double ftol = 1e-4;   // sufficient-decrease constant
   double wolfe = 0.9;   // curvature constant

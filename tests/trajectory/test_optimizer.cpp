@@ -1,0 +1,265 @@
+#include <catch2/catch.hpp>
+
+#include <ctime>
+#include <iostream>
+
+#include "trajectory/bspline_optimizer.hpp"
+#include "trajectory/lbfgs_driver.hpp"
+
+using namespace ranav;
+
+namespace {
+
+// 21 control points 0.4 m apart along y = 0: the EGO front end's straight
+// initial guess at ctrl_pt_dist = 0.4 m.
+ControlPoints straight_line(int n) {
+  ControlPoints q(2, n);
+  for (int i = 0; i < n; ++i) q.col(i) = Vec2(0.4 * (i - 1), 0.0);
+  return q;
+}
+
+// A wall below y = 0.2 between x = 3 and x = 5: the line runs through it.
+// Each control point inside gets the pair {(x_i, 0.2), +y}, as EGO's A*
+// around the top of the wall would give.
+AnchorPairs wall_anchors(const ControlPoints& q) {
+  AnchorPairs a(q.cols());
+  for (Eigen::Index i = 0; i < q.cols(); ++i)
+    if (q(0, i) >= 3.0 && q(0, i) <= 5.0) a[i].push_back({Vec2(q(0, i), 0.2), Vec2(0, 1)});
+  return a;
+}
+
+double min_plane_distance(const ControlPoints& q, const AnchorPairs& a) {
+  double d = 1e9;
+  for (Eigen::Index i = 0; i < q.cols(); ++i)
+    for (const AnchorPair& p : a[i]) d = std::min(d, (Vec2(q.col(i)) - p.p).dot(p.v));
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("rebound solve clears a wall: Jc falls and dist0 is kept from the anchor plane", "[optimizer]") {
+  // Jc is a soft penalty: at EGO's weights the optimum balances it against
+  // Js and stops short of dist0 (about 0.76 dist0 on this wall); EGO's
+  // collision retry doubles lambda_c, which brings the plane distance to dist0.
+  const ControlPoints q0 = straight_line(21);
+  const AnchorPairs anchors = wall_anchors(q0);
+  CostTerms terms;
+  terms.ts = 0.24;
+  terms.collision = &anchors;
+  double previous_d = -1e9;
+  for (double lambda_c : {0.5, 1.0, 2.0, 4.0, 8.0}) {
+    ControlPoints q = q0;
+    BsplineOptimizerParams p;  // EGO defaults
+    p.lambda_collision = lambda_c;
+    const OptimizeResult r = optimize(q, terms, p);
+    const double d = min_plane_distance(q, anchors);
+    INFO("lambda_c " << lambda_c << " status " << to_string(r.status) << " evals "
+                     << r.evaluations << " Jc " << r.initial.collision << " -> "
+                     << r.final.collision << " min d " << d);
+    CHECK(r.usable);
+    CHECK(r.status == LbfgsStatus::Converged);
+    CHECK(r.final.total < r.initial.total);
+    CHECK(r.final.collision < 2e-3 * r.initial.collision);
+    CHECK(d >= 0.7 * p.dist0);
+    if (lambda_c >= 8.0) CHECK(d >= 0.9 * p.dist0);
+    CHECK(d > previous_d - 1e-3);  // a larger weight keeps more clearance
+    previous_d = d;
+    // the fixed end points did not move
+    CHECK((q.leftCols(3) - q0.leftCols(3)).norm() == 0.0);
+    CHECK((q.rightCols(3) - q0.rightCols(3)).norm() == 0.0);
+  }
+}
+
+TEST_CASE("a restart hook rebounds: new anchor pairs enter mid-solve", "[optimizer]") {
+  ControlPoints q = straight_line(21);
+  AnchorPairs anchors(21);  // none at first
+  CostTerms terms;
+  terms.ts = 0.24;
+  terms.collision = &anchors;
+  BsplineOptimizerParams p;
+  int calls = 0;
+  bool added = false;
+  // The line is already smooth: only the hook's pairs make it move.
+  const RestartHook hook = [&](const ControlPoints& x) {
+    ++calls;
+    if (!added) {
+      added = true;
+      anchors = wall_anchors(x);
+      return true;
+    }
+    return false;
+  };
+  const OptimizeResult r = optimize(q, terms, p, hook);
+  CHECK(r.restarts == 1);
+  CHECK(calls > 1);
+  CHECK(r.final.collision < 0.01);  // 1.675 on the straight line
+  CHECK(min_plane_distance(q, anchors) >= 0.7 * p.dist0);
+}
+
+TEST_CASE("restarts stop at max_restarts and the solve still finishes", "[optimizer]") {
+  ControlPoints q = straight_line(21);
+  const AnchorPairs anchors = wall_anchors(q);
+  CostTerms terms;
+  terms.ts = 0.24;
+  terms.collision = &anchors;
+  BsplineOptimizerParams p;
+  p.max_restarts = 3;
+  const OptimizeResult r = optimize(q, terms, p, [](const ControlPoints&) { return true; });
+  CHECK(r.restarts == 3);
+  CHECK(r.status != LbfgsStatus::EarlyStop);
+  CHECK(r.final.collision < r.initial.collision);
+}
+
+TEST_CASE("too few control points: nothing to optimise", "[optimizer]") {
+  ControlPoints q = straight_line(6);
+  CostTerms terms;
+  const OptimizeResult r = optimize(q, terms, BsplineOptimizerParams{});
+  CHECK(r.usable);
+  CHECK(r.evaluations == 0);
+  CHECK((q - straight_line(6)).norm() == 0.0);
+}
+
+TEST_CASE("L-BFGS exceptions are caught and the best point is kept", "[optimizer][lbfgs]") {
+  LbfgsSettings s;
+  s.epsilon = s.epsilon_rel = 1e-10;
+
+  SECTION("a gradient pointing uphill ends the run without a throw") {
+    // f = |x - 1|^2 with the gradient's sign flipped: every step goes uphill.
+    const LbfgsObjective f = [](const Eigen::VectorXd& x, Eigen::VectorXd& g, bool&) {
+      g = -2.0 * (x.array() - 1.0).matrix();
+      return (x.array() - 1.0).matrix().squaredNorm();
+    };
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(3);
+    LbfgsOutcome out;
+    REQUIRE_NOTHROW(out = run_lbfgs(f, x, s));
+    INFO(to_string(out.status) << ": " << out.message);
+    CHECK((out.status == LbfgsStatus::LineSearchFailed || out.status == LbfgsStatus::NotDescent ||
+           out.status == LbfgsStatus::MaxIterations));
+    CHECK(x.norm() == 0.0);  // the start is the best point ever seen
+    CHECK(out.f_best == Approx(3.0));
+  }
+  SECTION("a direction that is not a descent direction") {
+    // The gradient at the second point contradicts the first, so the BFGS
+    // pair has negative curvature and the next direction goes uphill.
+    int calls = 0;
+    const LbfgsObjective f = [&](const Eigen::VectorXd& x, Eigen::VectorXd& g, bool&) {
+      ++calls;
+      g = (calls == 1 ? 2.0 : -50.0) * x;
+      return x.squaredNorm();
+    };
+    Eigen::VectorXd x = Eigen::VectorXd::Constant(2, 1.0);
+    LbfgsOutcome out;
+    REQUIRE_NOTHROW(out = run_lbfgs(f, x, s));
+    INFO(to_string(out.status) << ": " << out.message);
+    CHECK(out.status != LbfgsStatus::Converged);
+    CHECK(out.f_best <= 2.0);
+    CHECK(x.squaredNorm() == Approx(out.f_best));
+  }
+  SECTION("a line-search failure (std::runtime_error) keeps the best point") {
+    // LBFGS++ throws std::runtime_error from inside minimize() when the line
+    // search cannot make progress; one thrown from the objective takes the
+    // same path out of minimize().
+    int calls = 0;
+    const LbfgsObjective f = [&](const Eigen::VectorXd& x, Eigen::VectorXd& g, bool&) {
+      if (++calls == 6) throw std::runtime_error("the line search routine failed");
+      g = 2.0 * (x.array() - 2.0).matrix();
+      return (x.array() - 2.0).matrix().squaredNorm() + std::pow(x(0), 4);
+    };
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(2);
+    LbfgsOutcome out;
+    REQUIRE_NOTHROW(out = run_lbfgs(f, x, s));
+    CHECK(out.status == LbfgsStatus::LineSearchFailed);
+    CHECK(out.evaluations == 5);
+    CHECK(out.f_best < 8.0);  // better than the start
+    CHECK(((x.array() - 2.0).matrix().squaredNorm() + std::pow(x(0), 4)) == Approx(out.f_best));
+  }
+  SECTION("a non-finite value ends the run at the best finite point") {
+    const LbfgsObjective f = [](const Eigen::VectorXd& x, Eigen::VectorXd& g, bool&) {
+      g = 2.0 * (x.array() - 2.0).matrix();
+      return x(0) > 0.5 ? std::numeric_limits<double>::quiet_NaN()
+                        : (x.array() - 2.0).matrix().squaredNorm();
+    };
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(1);
+    LbfgsOutcome out;
+    REQUIRE_NOTHROW(out = run_lbfgs(f, x, s));
+    CHECK(out.status == LbfgsStatus::NonFinite);
+    CHECK(x(0) <= 0.5);
+    CHECK(std::isfinite(out.f_best));
+  }
+  SECTION("an early stop from inside the objective") {
+    int calls = 0;
+    const LbfgsObjective f = [&](const Eigen::VectorXd& x, Eigen::VectorXd& g, bool& stop) {
+      stop = ++calls == 4;
+      g = 2.0 * (x.array() - 2.0).matrix();
+      return (x.array() - 2.0).matrix().squaredNorm() + std::pow(x(0), 4);
+    };
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(2);
+    const LbfgsOutcome out = run_lbfgs(f, x, s);
+    CHECK(out.status == LbfgsStatus::EarlyStop);
+    CHECK(out.evaluations == 4);
+    CHECK(out.stop_x.size() == 2);
+  }
+  SECTION("settings the library rejects") {
+    LbfgsSettings bad = s;
+    bad.wolfe = 2.0;
+    const LbfgsObjective f = [](const Eigen::VectorXd& x, Eigen::VectorXd& g, bool&) {
+      g = 2 * x;
+      return x.squaredNorm();
+    };
+    Eigen::VectorXd x = Eigen::VectorXd::Ones(2);
+    const LbfgsOutcome out = run_lbfgs(f, x, bad);
+    CHECK(out.status == LbfgsStatus::InvalidSettings);
+    CHECK(x == Eigen::VectorXd::Ones(2));
+  }
+}
+
+TEST_CASE("parameters: defaults are EGO's released values and describe() lists them", "[optimizer]") {
+  BsplineOptimizerParams p;
+  ParamTable t;
+  p.describe(t);
+  CHECK(t.find("lambda_smooth"));
+  CHECK(t.find("lbfgs_memory"));
+  CHECK(p.lambda_smooth == 1.0);
+  CHECK(p.lambda_collision == 0.5);
+  CHECK(p.lambda_feasibility == 0.1);
+  CHECK(p.lambda_fitness == 1.0);
+  CHECK(p.dist0 == 0.5);
+  CHECK(p.lbfgs_memory == 16);
+  CHECK(p.lbfgs_max_iterations == 200);
+  CHECK(p.for_refinement().lbfgs_epsilon == 0.001);
+  nlohmann::json j = {{"smoothness_form", "jerk"}};
+  CHECK_THROWS_AS(load_params(p, j, "/planner/ego", "test.json"), InputError);
+}
+
+// Solve time of a typical rebound problem (run with: test_trajectory "[.bench]").
+TEST_CASE("solve time of a typical problem", "[.bench]") {
+  const ControlPoints q0 = straight_line(20);
+  const AnchorPairs anchors = wall_anchors(q0);
+  CostTerms terms;
+  terms.ts = 0.24;
+  terms.collision = &anchors;
+  PredictedObjects objs;
+  // crosses y = 0 at x = 6 m when the spline passes there (t_16 = 3.6 s)
+  objs.objects.push_back({Vec2(6.0, -3.4), Vec2(0.0, 1.0), 0.0, 0.3});
+  const BsplineOptimizerParams p;
+  for (bool with_risk : {false, true}) {
+    terms.risk = with_risk ? &objs : nullptr;
+    const int reps = 2000;
+    int evals = 0;
+    double jc = 0, jr = 0;
+    timespec a{}, b{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &a);
+    for (int k = 0; k < reps; ++k) {
+      ControlPoints q = q0;
+      const OptimizeResult r = optimize(q, terms, p);
+      evals += r.evaluations;
+      jc = r.final.collision;
+      jr = r.final.risk;
+    }
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &b);
+    const double us = ((b.tv_sec - a.tv_sec) * 1e6 + (b.tv_nsec - a.tv_nsec) * 1e-3) / reps;
+    std::cout << (with_risk ? "Js+Jc+Jd+Jr" : "Js+Jc+Jd") << ": " << us << " us per solve, "
+              << static_cast<double>(evals) / reps << " evaluations (thread CPU time), final Jc "
+              << jc << " Jr " << jr << "\n";
+  }
+}
