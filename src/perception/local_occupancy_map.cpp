@@ -1,0 +1,170 @@
+#include "perception/local_occupancy_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "common/error.hpp"
+
+namespace ranav {
+
+void OccupancyParams::describe(ParamTable& t) {
+  t.add("map_mode", mode, "local map: accumulate (log-odds, ray clearing) or ego (box cleared per scan)",
+        {"accumulate", "ego"});
+  t.add("map_window_m", window_m, "side of the rolling local map (m)", 1, 1000);
+  t.add("map_resolution", resolution, "local map cell size (m)", 0.01, 5);
+  t.add("map_inflation_m", inflation_m, "obstacle inflation radius of the local map (m)", 0, 10);
+  t.add("map_ego_box_half_m", ego_box_half_m, "ego mode: half side of the box cleared per scan (m)", 0, 500);
+  t.add("map_l_hit", l_hit, "log-odds added where a ray ends", 0, 20);
+  t.add("map_l_miss", l_miss, "log-odds added where a ray passes", -20, 0);
+  t.add("map_l_min", l_min, "log-odds lower clamp", -50, 0);
+  t.add("map_l_max", l_max, "log-odds upper clamp", 0, 50);
+  t.add("map_l_occupied", l_occupied, "log-odds above which a cell is occupied", -50, 50);
+}
+
+LocalOccupancyMap::LocalOccupancyMap(const OccupancyParams& params) : params_(params) {
+  if (params_.mode != "accumulate" && params_.mode != "ego")
+    throw InputError("occupancy map: mode must be accumulate or ego, not '" + params_.mode + "'");
+  if (!(params_.resolution > 0) || !(params_.window_m >= params_.resolution))
+    throw InputError("occupancy map: resolution and window_m must be positive, window >= resolution");
+  ego_ = params_.mode == "ego";
+  cells_ = static_cast<int>(std::lround(params_.window_m / params_.resolution));
+  logodds_ = Grid2D<float>(cells_, cells_, params_.resolution, Vec2::Zero(), 0.0f);
+  observed_ = Grid2D<uint8_t>(cells_, cells_, params_.resolution, Vec2::Zero(), 0);
+  inflated_ = Grid2D<uint8_t>(cells_, cells_, params_.resolution, Vec2::Zero(), kFree);
+  const int r = static_cast<int>(std::ceil(params_.inflation_m / params_.resolution));
+  const double r2 = params_.inflation_m * params_.inflation_m;
+  for (int dy = -r; dy <= r; ++dy)
+    for (int dx = -r; dx <= r; ++dx)
+      if ((dx * dx + dy * dy) * params_.resolution * params_.resolution <= r2 + 1e-12)
+        disk_.push_back({dx, dy});
+}
+
+void LocalOccupancyMap::recenter(const Vec2& center) {
+  const double res = params_.resolution;
+  const int lx = static_cast<int>(std::floor(center.x() / res)) - cells_ / 2;
+  const int ly = static_cast<int>(std::floor(center.y() / res)) - cells_ / 2;
+  const Vec2 origin(lx * res, ly * res);
+  if (placed_ && lx == lattice_x_ && ly == lattice_y_) return;
+  Grid2D<float> lo(cells_, cells_, res, origin, 0.0f);
+  Grid2D<uint8_t> ob(cells_, cells_, res, origin, 0);
+  if (placed_) {
+    const int dx = lx - lattice_x_, dy = ly - lattice_y_;
+    for (int y = 0; y < cells_; ++y) {
+      const int oy = y + dy;
+      if (oy < 0 || oy >= cells_) continue;
+      for (int x = 0; x < cells_; ++x) {
+        const int ox = x + dx;
+        if (ox < 0 || ox >= cells_) continue;
+        lo(x, y) = logodds_(ox, oy);
+        ob(x, y) = observed_(ox, oy);
+      }
+    }
+  }
+  logodds_ = std::move(lo);
+  observed_ = std::move(ob);
+  inflated_ = Grid2D<uint8_t>(cells_, cells_, res, origin, kFree);
+  lattice_x_ = lx;
+  lattice_y_ = ly;
+  placed_ = true;
+}
+
+void LocalOccupancyMap::add_logodds(int x, int y, double delta) {
+  float& l = logodds_(x, y);
+  l = static_cast<float>(std::clamp(static_cast<double>(l) + delta, params_.l_min, params_.l_max));
+  observed_(x, y) = 1;
+}
+
+void LocalOccupancyMap::integrate_accumulate(const Scan& scan) {
+  const double res = params_.resolution;
+  const Vec2 a = (scan.origin - logodds_.origin()) / res;
+  const int x0 = static_cast<int>(std::floor(a.x())), y0 = static_cast<int>(std::floor(a.y()));
+  // Misses first, then hits, so that a ray grazing a surface does not erase
+  // the cell another ray of the same scan ends in.
+  for (const ScanRay& ray : scan.rays) {
+    const Vec2 b = (ray.point - logodds_.origin()) / res;
+    const int ex = static_cast<int>(std::floor(b.x())), ey = static_cast<int>(std::floor(b.y()));
+    const Vec2 d = b - a;
+    // Amanatides-Woo traversal of the cells between the origin and the end.
+    const int sx = d.x() > 0 ? 1 : -1, sy = d.y() > 0 ? 1 : -1;
+    const double inf = std::numeric_limits<double>::infinity();
+    const double tdx = d.x() != 0 ? 1.0 / std::abs(d.x()) : inf;
+    const double tdy = d.y() != 0 ? 1.0 / std::abs(d.y()) : inf;
+    double tmx = d.x() != 0 ? (sx > 0 ? (x0 + 1 - a.x()) : (a.x() - x0)) * tdx : inf;
+    double tmy = d.y() != 0 ? (sy > 0 ? (y0 + 1 - a.y()) : (a.y() - y0)) * tdy : inf;
+    int x = x0, y = y0;
+    const int steps = std::abs(ex - x0) + std::abs(ey - y0);
+    for (int k = 0; k < steps; ++k) {
+      if (!logodds_.in_bounds(x, y)) break;
+      add_logodds(x, y, params_.l_miss);
+      if (tmx < tmy) {
+        x += sx;
+        tmx += tdx;
+      } else {
+        y += sy;
+        tmy += tdy;
+      }
+    }
+    // A ray without a hit also clears its last cell.
+    if (!ray.hit && logodds_.in_bounds(x, y)) add_logodds(x, y, params_.l_miss);
+  }
+  for (const ScanRay& ray : scan.rays) {
+    if (!ray.hit) continue;
+    const Cell c = logodds_.world_to_cell(ray.point);
+    if (logodds_.in_bounds(c)) add_logodds(c.x, c.y, params_.l_hit);
+  }
+}
+
+void LocalOccupancyMap::integrate_ego(const Scan& scan) {
+  const Cell lo = logodds_.world_to_cell(scan.origin - Vec2::Constant(params_.ego_box_half_m));
+  const Cell hi = logodds_.world_to_cell(scan.origin + Vec2::Constant(params_.ego_box_half_m));
+  for (int y = std::max(0, lo.y); y <= std::min(cells_ - 1, hi.y); ++y)
+    for (int x = std::max(0, lo.x); x <= std::min(cells_ - 1, hi.x); ++x) {
+      logodds_(x, y) = 0.0f;
+      observed_(x, y) = 0;
+    }
+  for (const ScanRay& ray : scan.rays) {
+    if (!ray.hit) continue;
+    const Cell c = logodds_.world_to_cell(ray.point);
+    if (!logodds_.in_bounds(c)) continue;
+    logodds_[c] = static_cast<float>(params_.l_max);
+    observed_[c] = 1;
+  }
+}
+
+void LocalOccupancyMap::rebuild_inflation() {
+  inflated_.fill(kFree);
+  for (int y = 0; y < cells_; ++y)
+    for (int x = 0; x < cells_; ++x) {
+      if (!(logodds_(x, y) > params_.l_occupied)) continue;
+      for (const Cell& o : disk_) {
+        const int ix = x + o.x, iy = y + o.y;
+        if (inflated_.in_bounds(ix, iy)) inflated_(ix, iy) = kOccupied;
+      }
+    }
+}
+
+void LocalOccupancyMap::update(const Scan& scan) {
+  recenter(scan.origin);
+  if (ego_)
+    integrate_ego(scan);
+  else
+    integrate_accumulate(scan);
+  rebuild_inflation();
+}
+
+LocalOccupancyMap::CellState LocalOccupancyMap::state(const Vec2& p) const {
+  if (!placed_) return CellState::Unknown;
+  const Cell c = logodds_.world_to_cell(p);
+  if (!logodds_.in_bounds(c)) return CellState::Unknown;
+  if (logodds_[c] > params_.l_occupied) return CellState::Occupied;
+  return observed_[c] ? CellState::Free : CellState::Unknown;
+}
+
+bool LocalOccupancyMap::occupied(const Vec2& p) const {
+  if (!placed_) return false;
+  const Cell c = inflated_.world_to_cell(p);
+  return inflated_.in_bounds(c) && inflated_[c] == kOccupied;
+}
+
+}  // namespace ranav

@@ -1,0 +1,248 @@
+#include "perception/scan_clustering.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace ranav {
+
+void ClusteringParams::describe(ParamTable& t) {
+  t.add("cluster_gap_m", gap_m, "largest gap between consecutive points of one object at range 0 (m)", 0.01, 5);
+  t.add("cluster_gap_per_m", gap_per_m, "extra gap allowed per metre of range", 0, 1);
+  t.add("cluster_min_points", min_points, "clusters with fewer hits are dropped", 1, 1000);
+  t.add("cluster_label_run_min", label_run_min, "runs of a different label shorter than this are absorbed", 1, 100);
+  t.add("cluster_min_circle_radius", min_circle_radius, "smallest radius of a circle-modelled object (m)", 0.01, 10);
+  t.add("cluster_max_circle_radius", max_circle_radius, "largest radius of a circle-modelled object (m)", 0.01, 50);
+  t.add("cluster_circle_fit_iterations", circle_fit_iterations, "Gauss-Newton steps of the circle fit", 0, 100);
+  t.add("vehicle_half_width", vehicle_half_width, "depth prior of a vehicle seen on one face (m)", 0, 10);
+  t.add("box_yaw_step_deg", box_yaw_step_deg, "yaw step of the minimum-area box search (deg)", 0.1, 45);
+}
+
+bool is_static_class(SemanticClass c) {
+  return c == SemanticClass::Building || c == SemanticClass::Wall || c == SemanticClass::Tree;
+}
+
+bool is_circle_class(SemanticClass c) {
+  return c == SemanticClass::Person || c == SemanticClass::Tree || c == SemanticClass::Unknown;
+}
+
+namespace {
+
+constexpr int kClassCount = 6;
+
+int class_index(SemanticClass c) { return static_cast<int>(c); }
+
+/// Majority vote; ties go to the lower enum value so the result is defined.
+SemanticClass majority_class(const Scan& scan, const std::vector<int>& rays) {
+  std::array<int, kClassCount> votes{};
+  for (int i : rays) ++votes[class_index(scan.rays[i].cls)];
+  int best = 0;
+  for (int c = 1; c < kClassCount; ++c)
+    if (votes[c] > votes[best]) best = c;
+  return static_cast<SemanticClass>(best);
+}
+
+int majority_truth_id(const Scan& scan, const std::vector<int>& rays) {
+  std::vector<int> ids;
+  ids.reserve(rays.size());
+  for (int i : rays) ids.push_back(scan.rays[i].object_id);
+  std::sort(ids.begin(), ids.end());
+  int best = -1, best_n = 0;
+  for (size_t a = 0; a < ids.size();) {
+    size_t b = a;
+    while (b < ids.size() && ids[b] == ids[a]) ++b;
+    if (static_cast<int>(b - a) > best_n) {
+      best_n = static_cast<int>(b - a);
+      best = ids[a];
+    }
+    a = b;
+  }
+  return best;
+}
+
+void fit_circle(const Scan& scan, const ClusteringParams& p, ScanCluster& c) {
+  const Vec2& first = scan.rays[c.rays.front()].point;
+  const Vec2& last = scan.rays[c.rays.back()].point;
+  c.radius = std::clamp(0.5 * (last - first).norm(), p.min_circle_radius, p.max_circle_radius);
+
+  Vec2 bearing = Vec2::Zero();
+  double nearest = std::numeric_limits<double>::infinity();
+  double mean_range = 0.0;
+  for (int i : c.rays) {
+    const Vec2 d = scan.rays[i].point - scan.origin;
+    const double r = d.norm();
+    if (r > 0) bearing += d / r;
+    nearest = std::min(nearest, r);
+    mean_range += r;
+  }
+  mean_range /= static_cast<double>(c.rays.size());
+  bearing = bearing.norm() > 0 ? Vec2(bearing.normalized()) : Vec2(1, 0);
+  // The nearest point of a circle is one radius in front of its centre.
+  const Vec2 start = scan.origin + bearing * (nearest + c.radius);
+  Vec2 center = start;
+
+  // Fixed-radius fit: minimise sum (|p_i - c| - r)^2 by Gauss-Newton.
+  if (c.rays.size() >= 3) {
+    for (int it = 0; it < p.circle_fit_iterations; ++it) {
+      Eigen::Matrix2d jtj = Eigen::Matrix2d::Zero();
+      Vec2 jtr = Vec2::Zero();
+      for (int i : c.rays) {
+        const Vec2 d = scan.rays[i].point - center;
+        const double n = d.norm();
+        if (n < 1e-9) continue;
+        const Vec2 j = -d / n;  // d(|p - c|)/dc
+        jtj += j * j.transpose();
+        jtr += j * (n - c.radius);
+      }
+      if (std::abs(jtj.determinant()) < 1e-12) break;
+      const Vec2 step = -(jtj.inverse() * jtr);
+      center += step;
+      if (step.norm() < 1e-6) break;
+    }
+    // An arc fits a circle on either side; the object's centre is behind the
+    // points, and a fit far from the start is a degenerate arc.
+    const bool behind = (center - scan.origin).norm() > mean_range;
+    if (!behind || (center - start).norm() > c.radius || !std::isfinite(center.x()) ||
+        !std::isfinite(center.y()))
+      center = start;
+  }
+  c.center = center;
+  c.half_extent = Vec2(c.radius, c.radius);
+  c.yaw = 0.0;
+  c.circle = true;
+}
+
+void fit_box(const Scan& scan, const ClusteringParams& p, ScanCluster& c) {
+  const double step = deg2rad(p.box_yaw_step_deg);
+  const int n_steps = std::max(1, static_cast<int>(std::floor(0.5 * kPi / step)));
+  double best_area = std::numeric_limits<double>::infinity();
+  Vec2 best_lo = Vec2::Zero(), best_hi = Vec2::Zero();
+  double best_yaw = 0.0;
+  for (int k = 0; k < n_steps; ++k) {
+    const double yaw = k * step;
+    const Vec2 ax = unit(yaw), ay = unit(yaw + 0.5 * kPi);
+    Vec2 lo(std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity());
+    Vec2 hi = -lo;
+    for (int i : c.rays) {
+      const Vec2& q = scan.rays[i].point;
+      const Vec2 pr(q.dot(ax), q.dot(ay));
+      lo = lo.cwiseMin(pr);
+      hi = hi.cwiseMax(pr);
+    }
+    const double area = (hi.x() - lo.x()) * (hi.y() - lo.y());
+    if (area < best_area - 1e-12) {
+      best_area = area;
+      best_lo = lo;
+      best_hi = hi;
+      best_yaw = yaw;
+    }
+  }
+  Vec2 mid = 0.5 * (best_lo + best_hi);
+  Vec2 half = 0.5 * (best_hi - best_lo);
+  const Vec2 ax = unit(best_yaw), ay = unit(best_yaw + 0.5 * kPi);
+  if (c.cls == SemanticClass::Vehicle) {
+    // Seen on one face: the unseen depth lies along the thinner axis, away
+    // from the sensor.
+    const int a = half.x() <= half.y() ? 0 : 1;
+    if (half[a] < p.vehicle_half_width) {
+      const Vec2& axis = a == 0 ? ax : ay;
+      const Vec2 rel = ax * mid.x() + ay * mid.y() - scan.origin;
+      const double away = rel.dot(axis) >= 0 ? 1.0 : -1.0;
+      mid[a] += away * (p.vehicle_half_width - half[a]);
+      half[a] = p.vehicle_half_width;
+    }
+  }
+  c.center = ax * mid.x() + ay * mid.y();
+  c.half_extent = half;
+  c.yaw = best_yaw;
+  c.radius = half.norm();
+  c.circle = false;
+}
+
+}  // namespace
+
+std::vector<ScanCluster> cluster_scan(const Scan& scan, const ClusteringParams& p) {
+  const int n = static_cast<int>(scan.rays.size());
+  std::vector<int> hits;
+  hits.reserve(n);
+  for (int i = 0; i < n; ++i)
+    if (scan.rays[i].hit) hits.push_back(i);
+  std::vector<std::vector<int>> groups;
+  if (hits.empty()) return {};
+
+  auto joined = [&](int a, int b) {
+    const ScanRay& ra = scan.rays[a];
+    const ScanRay& rb = scan.rays[b];
+    const double gap = p.gap_m + p.gap_per_m * std::min(ra.range, rb.range);
+    return (ra.point - rb.point).norm() <= gap;
+  };
+
+  // ---- geometric groups of consecutive hits
+  groups.push_back({hits[0]});
+  for (size_t k = 1; k < hits.size(); ++k) {
+    if (joined(hits[k - 1], hits[k]))
+      groups.back().push_back(hits[k]);
+    else
+      groups.push_back({hits[k]});
+  }
+  // A full-circle scan: the last ray neighbours the first.
+  if (groups.size() > 1 && n >= 2) {
+    const double spacing = std::abs(scan.rays[1].angle - scan.rays[0].angle);
+    const double wrap = std::remainder(scan.rays[0].angle - scan.rays[n - 1].angle, 2.0 * kPi);
+    const bool full_circle = std::abs(std::abs(wrap) - spacing) < 0.5 * spacing;
+    if (full_circle && joined(groups.back().back(), groups.front().front())) {
+      std::vector<int> merged = groups.back();
+      merged.insert(merged.end(), groups.front().begin(), groups.front().end());
+      groups.front() = std::move(merged);
+      groups.pop_back();
+    }
+  }
+
+  // ---- split each group where the label changes for long enough
+  std::vector<ScanCluster> clusters;
+  for (const auto& g : groups) {
+    // Runs of equal labels; short runs take their predecessor's label.
+    std::vector<std::pair<SemanticClass, std::vector<int>>> runs;
+    for (int i : g) {
+      const SemanticClass c = scan.rays[i].cls;
+      if (runs.empty() || runs.back().first != c)
+        runs.push_back({c, {i}});
+      else
+        runs.back().second.push_back(i);
+    }
+    std::vector<std::vector<int>> parts;
+    std::vector<SemanticClass> part_label;
+    for (size_t r = 0; r < runs.size(); ++r) {
+      const bool short_run = static_cast<int>(runs[r].second.size()) < p.label_run_min;
+      if (!parts.empty() && (short_run || runs[r].first == part_label.back())) {
+        parts.back().insert(parts.back().end(), runs[r].second.begin(), runs[r].second.end());
+      } else if (parts.empty() && short_run && r + 1 < runs.size()) {
+        // A leading short run joins the next run.
+        runs[r + 1].second.insert(runs[r + 1].second.begin(), runs[r].second.begin(),
+                                  runs[r].second.end());
+      } else {
+        parts.push_back(runs[r].second);
+        part_label.push_back(runs[r].first);
+      }
+    }
+    for (auto& part : parts) {
+      if (static_cast<int>(part.size()) < p.min_points) continue;
+      ScanCluster c;
+      c.rays = std::move(part);
+      c.cls = majority_class(scan, c.rays);
+      c.truth_id = majority_truth_id(scan, c.rays);
+      if (is_circle_class(c.cls))
+        fit_circle(scan, p, c);
+      else
+        fit_box(scan, p, c);
+      clusters.push_back(std::move(c));
+    }
+  }
+  std::sort(clusters.begin(), clusters.end(),
+            [](const ScanCluster& a, const ScanCluster& b) { return a.rays.front() < b.rays.front(); });
+  return clusters;
+}
+
+}  // namespace ranav

@@ -1,0 +1,121 @@
+#include <catch2/catch.hpp>
+
+#include "perception/label_noise.hpp"
+#include "perception/scan_clustering.hpp"
+#include "synthetic_scan.hpp"
+
+using namespace ranav;
+using namespace ranav::test;
+
+namespace {
+SensorSpec sensor() {
+  SensorSpec s;
+  s.range = 10.0;
+  s.resolution_deg = 0.5;
+  return s;
+}
+}  // namespace
+
+TEST_CASE("a person's centre is found behind the near side the scan sees", "[perception][clustering]") {
+  const std::vector<SynthObject> world{person(0, Vec2(4.0, 3.0))};
+  const Scan scan = make_scan(world, Vec2::Zero(), 0.0, sensor());
+  const auto clusters = cluster_scan(scan, ClusteringParams());
+  REQUIRE(clusters.size() == 1);
+  CHECK(clusters[0].cls == SemanticClass::Person);
+  CHECK(clusters[0].truth_id == 0);
+  CHECK((clusters[0].center - Vec2(4.0, 3.0)).norm() < 0.03);
+  CHECK(clusters[0].radius == Approx(0.3).margin(0.04));
+  // The plain centroid of the points would be short by most of a radius.
+  Vec2 centroid = Vec2::Zero();
+  for (int i : clusters[0].rays) centroid += scan.rays[i].point;
+  centroid /= static_cast<double>(clusters[0].rays.size());
+  CHECK((centroid - Vec2(4.0, 3.0)).norm() > 0.15);
+}
+
+TEST_CASE("the circle fit stays close under range noise", "[perception][clustering]") {
+  SensorSpec s = sensor();
+  s.range_noise = 0.02;
+  RandomStream rng(7, "clustering", 0, "noise");
+  const std::vector<SynthObject> world{person(0, Vec2(0.0, 5.0))};
+  double worst = 0.0;
+  for (int k = 0; k < 50; ++k) {
+    const auto clusters = cluster_scan(make_scan(world, Vec2::Zero(), 0.0, s, &rng), ClusteringParams());
+    REQUIRE(clusters.size() == 1);
+    worst = std::max(worst, (clusters[0].center - Vec2(0.0, 5.0)).norm());
+  }
+  CHECK(worst < 0.12);
+}
+
+TEST_CASE("a building gets the oriented box of its visible faces", "[perception][clustering]") {
+  const double yaw = deg2rad(30.0);
+  const std::vector<SynthObject> world{building(0, Vec2(6.0, 0.0), Vec2(1.5, 1.0), yaw)};
+  const auto clusters = cluster_scan(make_scan(world, Vec2::Zero(), 0.0, sensor()), ClusteringParams());
+  REQUIRE(clusters.size() == 1);
+  const ScanCluster& c = clusters[0];
+  CHECK(c.cls == SemanticClass::Building);
+  CHECK_FALSE(c.circle);
+  // Two faces are visible (an L): the box of the L is the whole footprint.
+  const double dyaw = std::remainder(c.yaw - yaw, 0.5 * kPi);
+  CHECK(std::abs(dyaw) < deg2rad(2.0));
+  const double a = std::max(c.half_extent.x(), c.half_extent.y());
+  const double b = std::min(c.half_extent.x(), c.half_extent.y());
+  CHECK(a == Approx(1.5).margin(0.08));
+  CHECK(b == Approx(1.0).margin(0.08));
+  CHECK((c.center - Vec2(6.0, 0.0)).norm() < 0.1);
+}
+
+TEST_CASE("objects apart, a person against a wall and one across the scan seam", "[perception][clustering]") {
+  SECTION("two people 1 m apart are two objects") {
+    const std::vector<SynthObject> world{person(0, Vec2(-0.5, 4.0)), person(1, Vec2(0.5, 4.0))};
+    CHECK(cluster_scan(make_scan(world, Vec2::Zero(), 0.0, sensor()), ClusteringParams()).size() == 2);
+  }
+  SECTION("a person touching a building is split off by its label") {
+    const std::vector<SynthObject> world{building(0, Vec2(0.0, 6.0), Vec2(3.0, 0.5)),
+                                         person(1, Vec2(1.0, 5.25), Vec2::Zero(), 0.25)};
+    const auto clusters = cluster_scan(make_scan(world, Vec2::Zero(), 0.0, sensor()), ClusteringParams());
+    int people = 0, buildings = 0;
+    for (const auto& c : clusters) {
+      people += c.cls == SemanticClass::Person;
+      buildings += c.cls == SemanticClass::Building;
+    }
+    CHECK(people == 1);
+    CHECK(buildings >= 1);
+  }
+  SECTION("a person straddling the first and last ray of a full scan is one object") {
+    const std::vector<SynthObject> world{person(0, Vec2(-4.0, 0.0))};
+    const auto clusters = cluster_scan(make_scan(world, Vec2::Zero(), 0.0, sensor()), ClusteringParams());
+    REQUIRE(clusters.size() == 1);
+    CHECK((clusters[0].center - Vec2(-4.0, 0.0)).norm() < 0.05);
+  }
+}
+
+TEST_CASE("label noise flips hits but the majority keeps the class", "[perception][clustering]") {
+  const std::vector<SynthObject> world{person(0, Vec2(0.0, 3.0))};
+  LabelNoiseParams noise;
+  noise.enabled = true;
+  noise.p_person = 0.2;
+  RandomStream rng(3, "labels", 0, "noise");
+  int flipped = 0, hits = 0, kept = 0;
+  for (int k = 0; k < 20; ++k) {
+    Scan scan = make_scan(world, Vec2::Zero(), 0.0, sensor());
+    apply_label_noise(scan, noise, rng);
+    for (const auto& r : scan.rays) {
+      hits += r.hit;
+      flipped += r.hit && r.cls != SemanticClass::Person;
+    }
+    const auto clusters = cluster_scan(scan, ClusteringParams());
+    for (const auto& c : clusters) kept += c.cls == SemanticClass::Person && c.rays.size() > 10;
+  }
+  CHECK(static_cast<double>(flipped) / hits == Approx(0.2).margin(0.05));
+  CHECK(kept == 20);
+  SECTION("off by default, and the same stream gives the same labels") {
+    Scan a = make_scan(world, Vec2::Zero(), 0.0, sensor());
+    Scan b = a;
+    apply_label_noise(a, LabelNoiseParams(), rng);
+    for (size_t i = 0; i < a.rays.size(); ++i) CHECK(a.rays[i].cls == b.rays[i].cls);
+    RandomStream r1(5, "s", 1, "labels"), r2(5, "s", 1, "labels");
+    apply_label_noise(a, noise, r1);
+    apply_label_noise(b, noise, r2);
+    for (size_t i = 0; i < a.rays.size(); ++i) CHECK(a.rays[i].cls == b.rays[i].cls);
+  }
+}
