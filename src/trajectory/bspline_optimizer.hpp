@@ -75,9 +75,11 @@ struct CostBreakdown {
 CostBreakdown evaluate_cost(const ControlPoints& q, const CostTerms& terms,
                             const BsplineOptimizerParams& p, ControlPoints* grad);
 
-/// Called at every cost evaluation with the control points being tried;
+/// Called at every cost evaluation (line-search trials included, as EGO's
+/// check in its cost function) with the control points being tried;
 /// returning true ends this solve and restarts it from those control points
-/// (after the hook has updated the terms' data).
+/// after the hook has updated the terms' data. The restarted solve calls the
+/// hook again at once, so the hook must not report the same obstacle twice.
 using RestartHook = std::function<bool(const ControlPoints& q)>;
 
 /// How a solve ended.

@@ -93,7 +93,7 @@ Vec2 UniformBspline::jerk(double t) const {
 
 TrajectoryPoint UniformBspline::sample(double t) const {
   TrajectoryPoint out;
-  if (t >= end_time()) {
+  if (t > end_time()) {
     out.p = position(end_time());
     return out;
   }

@@ -110,6 +110,44 @@ TEST_CASE("restarts stop at max_restarts and the solve still finishes", "[optimi
   CHECK(r.final.collision < r.initial.collision);
 }
 
+TEST_CASE("Jr keeps the trajectory clear of a crossing object's predicted track", "[optimizer]") {
+  // A person walking +y at 1 m/s crosses the line x = 3 at t = 1.8 s, just
+  // when the straight 1.67 m/s trajectory gets there.
+  PredictedObjects objs;
+  objs.objects.push_back({Vec2(3.0, -1.8), Vec2(0.0, 1.0), 0.0, 0.3});
+  CostTerms terms;
+  terms.ts = 0.24;
+  terms.risk = &objs;
+  auto min_surface_distance = [&](const ControlPoints& q) {
+    const UniformBspline sp(q, terms.ts, terms.start_time);
+    double d = 1e9;
+    for (double t = sp.start_time(); t <= sp.end_time(); t += 0.01) {
+      const PredictedObject& o = objs.objects[0];
+      d = std::min(d, (sp.position(t) - (o.position + o.velocity * (t - o.observed_at))).norm() - o.radius);
+    }
+    return d;
+  };
+  ControlPoints q = straight_line(20);
+  CHECK(min_surface_distance(q) < 0.05);
+  BsplineOptimizerParams p;
+  const OptimizeResult r = optimize(q, terms, p);
+  INFO(to_string(r.status) << " Jr " << r.initial.risk << " -> " << r.final.risk);
+  CHECK(r.final.risk < 1e-2 * r.initial.risk);
+  CHECK(min_surface_distance(q) >= 0.8 * p.C);
+}
+
+TEST_CASE("a solve is bit-identical when repeated", "[optimizer]") {
+  const AnchorPairs anchors = wall_anchors(straight_line(21));
+  CostTerms terms;
+  terms.ts = 0.24;
+  terms.collision = &anchors;
+  ControlPoints a = straight_line(21), b = straight_line(21);
+  const OptimizeResult ra = optimize(a, terms, BsplineOptimizerParams{});
+  const OptimizeResult rb = optimize(b, terms, BsplineOptimizerParams{});
+  CHECK(ra.evaluations == rb.evaluations);
+  CHECK((a.array() == b.array()).all());
+}
+
 TEST_CASE("too few control points: nothing to optimise", "[optimizer]") {
   ControlPoints q = straight_line(6);
   CostTerms terms;
@@ -239,14 +277,16 @@ TEST_CASE("solve time of a typical problem", "[.bench]") {
   terms.ts = 0.24;
   terms.collision = &anchors;
   PredictedObjects objs;
-  // crosses y = 0 at x = 6 m when the spline passes there (t_16 = 3.6 s)
-  objs.objects.push_back({Vec2(6.0, -3.4), Vec2(0.0, 1.0), 0.0, 0.3});
+  // crosses y = 0 at x = 1.6 m when the spline passes there (t = 0.96 s),
+  // before the wall at x = 3..5
+  objs.objects.push_back({Vec2(1.6, -0.96), Vec2(0.0, 1.0), 0.0, 0.3});
   const BsplineOptimizerParams p;
   for (bool with_risk : {false, true}) {
     terms.risk = with_risk ? &objs : nullptr;
     const int reps = 2000;
     int evals = 0;
     double jc = 0, jr = 0;
+    LbfgsStatus status = LbfgsStatus::Converged;
     timespec a{}, b{};
     clock_gettime(CLOCK_THREAD_CPUTIME_ID, &a);
     for (int k = 0; k < reps; ++k) {
@@ -255,11 +295,12 @@ TEST_CASE("solve time of a typical problem", "[.bench]") {
       evals += r.evaluations;
       jc = r.final.collision;
       jr = r.final.risk;
+      status = r.status;
     }
     clock_gettime(CLOCK_THREAD_CPUTIME_ID, &b);
     const double us = ((b.tv_sec - a.tv_sec) * 1e6 + (b.tv_nsec - a.tv_nsec) * 1e-3) / reps;
     std::cout << (with_risk ? "Js+Jc+Jd+Jr" : "Js+Jc+Jd") << ": " << us << " us per solve, "
               << static_cast<double>(evals) / reps << " evaluations (thread CPU time), final Jc "
-              << jc << " Jr " << jr << "\n";
+              << jc << " Jr " << jr << ", " << to_string(status) << "\n";
   }
 }
