@@ -65,7 +65,12 @@ int majority_truth_id(const Scan& scan, const std::vector<int>& rays) {
 void fit_circle(const Scan& scan, const ClusteringParams& p, ScanCluster& c) {
   const Vec2& first = scan.rays[c.rays.front()].point;
   const Vec2& last = scan.rays[c.rays.back()].point;
-  c.radius = std::clamp(0.5 * (last - first).norm(), p.min_circle_radius, p.max_circle_radius);
+  // The extreme rays fall inside the silhouette by half a ray spacing each
+  // on average, so the chord between them is short by about one spacing.
+  const double spacing = scan.rays.size() > 1 ? std::abs(scan.rays[1].angle - scan.rays[0].angle) : 0.0;
+  const double chord_range = 0.5 * (scan.rays[c.rays.front()].range + scan.rays[c.rays.back()].range);
+  c.radius = std::clamp(0.5 * ((last - first).norm() + chord_range * spacing), p.min_circle_radius,
+                        p.max_circle_radius);
 
   Vec2 bearing = Vec2::Zero();
   double nearest = std::numeric_limits<double>::infinity();

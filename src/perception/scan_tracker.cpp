@@ -15,7 +15,7 @@ void ScanTrackerParams::describe(ParamTable& t) {
   t.add("track_gate_static_m", gate_static_m, "association gate of a static-class track beyond its radius (m)", 0.01, 100);
   t.add("track_confirm_hits", confirm_hits, "hits before a track is reported", 1, 1000);
   t.add("track_forget_after_s", forget_after_s, "a track unseen for longer is forgotten (s)", 0, 1e6);
-  t.add("track_extent_smoothing", extent_smoothing, "weight of a new cluster's radius in a moving track's radius", 0, 1);
+  t.add("track_extent_smoothing", extent_smoothing, "weight of a new cluster's extent in a moving track's extent (radius, box)", 0, 1);
 }
 
 ScanTracker::ScanTracker(const ScanTrackerParams& params, RandomStream label_noise_stream)
@@ -25,7 +25,7 @@ Vec2 ScanTracker::track_position(const Track& tr) const {
   return tr.static_kind ? tr.position : tr.kf.position();
 }
 
-void ScanTracker::absorb(Track& tr, const ScanCluster& c, double t, bool first) {
+void ScanTracker::absorb(Track& tr, const ScanCluster& c, const Vec2& origin, double t, bool first) {
   ++tr.votes[static_cast<int>(c.cls)];
   // Majority over the track's life; a tie keeps the current class.
   int best = static_cast<int>(tr.cls);
@@ -38,14 +38,22 @@ void ScanTracker::absorb(Track& tr, const ScanCluster& c, double t, bool first) 
     tr.half_extent = c.half_extent;
     tr.yaw = c.yaw;
   } else {
-    if (first)
-      tr.kf.init(c.center, params_.kalman);
-    else
-      tr.kf.update(c.center, params_.kalman);
     const double w = first ? 1.0 : params_.extent_smoothing;
     tr.radius = (1.0 - w) * tr.radius + w * c.radius;
     tr.half_extent = (1.0 - w) * tr.half_extent + w * c.half_extent;
     tr.yaw = c.yaw;
+    // A circle's centre sits one radius behind its near side: re-place it
+    // with the track's smoothed radius, so that the ray-count quantisation
+    // of a single scan's radius does not show up as motion.
+    Vec2 z = c.center;
+    if (c.circle) {
+      const Vec2 back = c.center - origin;
+      if (back.norm() > 0) z += back.normalized() * (tr.radius - c.radius);
+    }
+    if (first)
+      tr.kf.init(z, params_.kalman);
+    else
+      tr.kf.update(z, params_.kalman);
   }
   ++tr.hits;
   tr.last_seen = t;
@@ -89,7 +97,7 @@ void ScanTracker::update(const Scan& input) {
   for (const auto& [d, i, j] : pairs) {
     if (track_used[i] || cluster_used[j]) continue;
     track_used[i] = cluster_used[j] = 1;
-    absorb(tracks_[i], clusters_[j], t, false);
+    absorb(tracks_[i], clusters_[j], scan->origin, t, false);
   }
   // ---- new tracks from unassociated clusters, in ray order
   for (int j = 0; j < static_cast<int>(clusters_.size()); ++j) {
@@ -99,7 +107,7 @@ void ScanTracker::update(const Scan& input) {
     tr.static_kind = is_static_class(clusters_[j].cls);
     tr.cls = clusters_[j].cls;
     tr.first_seen = t;
-    absorb(tr, clusters_[j], t, true);
+    absorb(tr, clusters_[j], scan->origin, t, true);
     tracks_.push_back(tr);
   }
   // ---- forget

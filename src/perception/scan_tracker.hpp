@@ -35,7 +35,7 @@ struct ScanTrackerParams {
   double gate_static_m = 1.0;   // gate of a static-class track, added to the larger radius (m)
   int confirm_hits = 3;         // hits before a track is output
   double forget_after_s = 1.0;  // a track unseen for longer is dropped (s)
-  double extent_smoothing = 0.3;  // weight of a new cluster's radius in a moving track's radius
+  double extent_smoothing = 0.1;  // weight of a new cluster's extent in a moving track's extent
   void describe(ParamTable& t);
 };
 
@@ -72,7 +72,7 @@ class ScanTracker : public Perception {
     int truth_id = -1;
   };
   Vec2 track_position(const Track& tr) const;
-  void absorb(Track& tr, const ScanCluster& c, double t, bool first);
+  void absorb(Track& tr, const ScanCluster& c, const Vec2& origin, double t, bool first);
   void publish();
 
   ScanTrackerParams params_;
