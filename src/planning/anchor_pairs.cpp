@@ -1,0 +1,140 @@
+#include "planning/anchor_pairs.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ranav {
+
+void AnchorPairParams::describe(ParamTable& t) {
+  t.add("check_fraction", check_fraction,
+        "fraction of the control polygon examined for collisions (EGO: 2/3)", 0.05, 1);
+  t.add("guide_max_expansions", guide_max_expansions,
+        "expansion cap of one guide-path A* (replaces the wall-clock limit)", 1, 1e8);
+}
+
+std::vector<CollisionSegment> find_collision_segments(const ControlPoints& q,
+                                                      const OccupancyGrid& grid, int first,
+                                                      int last) {
+  std::vector<CollisionSegment> segs;
+  const int n = static_cast<int>(q.cols());
+  int i = first;
+  while (i <= last) {
+    if (!is_blocked(grid, q.col(i))) {
+      ++i;
+      continue;
+    }
+    CollisionSegment s;
+    s.in = i - 1;
+    int j = i;
+    while (j < n && is_blocked(grid, q.col(j))) ++j;
+    if (s.in < 0 || j >= n) break;  // no free point on one side: nothing to guide towards
+    s.out = j;
+    segs.push_back(s);
+    i = j + 1;
+  }
+  return segs;
+}
+
+AnchorPairBuilder::AnchorPairBuilder(AnchorPairParams params) : params_(params) {
+  AStarParams ap;
+  ap.max_expansions = params_.guide_max_expansions;
+  search_ = AStarSearch(ap);
+}
+
+int AnchorPairBuilder::last_checked(int n) const {
+  const int last_free = n - 1 - kBsplineDegree;
+  return std::min(last_free, static_cast<int>(std::floor(n * params_.check_fraction)));
+}
+
+bool AnchorPairBuilder::build(const ControlPoints& q, const OccupancyGrid& grid,
+                              AnchorPairs& pairs, int* added, const std::vector<char>* only_new) {
+  const int n = static_cast<int>(q.cols());
+  if (static_cast<int>(pairs.size()) != n) pairs.assign(n, {});
+  int count = 0;
+  const auto segs = find_collision_segments(q, grid, kBsplineDegree, last_checked(n));
+  bool ok = true;
+  for (const auto& s : segs) {
+    if (!pairs_for_segment(q, grid, s, pairs, count, only_new)) ok = false;
+  }
+  if (added) *added = count;
+  return ok;
+}
+
+namespace {
+
+/// Where the line through `qj` normal to `tangent` first meets the polyline.
+bool intersect_normal_plane(const std::vector<Vec2>& path, const Vec2& qj, const Vec2& tangent,
+                            Vec2& hit) {
+  for (size_t k = 0; k + 1 < path.size(); ++k) {
+    const double a = (path[k] - qj).dot(tangent);
+    const double b = (path[k + 1] - qj).dot(tangent);
+    if ((a <= 0.0 && b >= 0.0) || (a >= 0.0 && b <= 0.0)) {
+      const double den = a - b;
+      const double s = std::abs(den) > 1e-12 ? a / den : 0.0;
+      hit = path[k] + s * (path[k + 1] - path[k]);
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+bool AnchorPairBuilder::pairs_for_segment(const ControlPoints& q, const OccupancyGrid& grid,
+                                          const CollisionSegment& seg, AnchorPairs& pairs,
+                                          int& added, const std::vector<char>* only_new) {
+  const Cell start = grid.world_to_cell(q.col(seg.in));
+  const Cell goal = grid.world_to_cell(q.col(seg.out));
+  if (!grid.in_bounds(start) || !grid.in_bounds(goal)) return false;
+  const GridPath gp = search_.search(grid, start, goal, CellRule::Occupancy);
+  if (gp.status != SearchStatus::Found) return false;
+  std::vector<Vec2> path;
+  path.reserve(gp.cells.size());
+  for (const Cell& c : gp.cells) path.push_back(grid.cell_center(c));
+
+  const double res = grid.resolution();
+  std::vector<char> got(seg.out - seg.in + 1, 0);
+  for (int j = seg.in + 1; j < seg.out; ++j) {
+    if (only_new && !(*only_new)[j]) continue;
+    const Vec2 qj = q.col(j);
+    const Vec2 tangent = q.col(j + 1) - q.col(j - 1);
+    Vec2 hit;
+    if (tangent.norm() < 1e-9 || !intersect_normal_plane(path, qj, tangent, hit)) continue;
+    const Vec2 dir = hit - qj;
+    const double len = dir.norm();
+    if (len < 1e-9) continue;
+    // March from the guide path back towards Q_j; p is the last free sample
+    // before the first blocked one (the obstacle's surface, one step out).
+    Vec2 p = qj;
+    for (double s = len; s >= 0.0; s -= res) {
+      const Vec2 x = qj + dir * (s / len);
+      if (is_blocked(grid, x)) {
+        p = qj + dir * (std::min(len, s + res) / len);
+        break;
+      }
+    }
+    pairs[j].push_back({p, dir / len});
+    got[j - seg.in] = 1;
+    ++added;
+  }
+  // Control points without an intersection copy the nearest neighbour's pair.
+  for (int j = seg.in + 1; j < seg.out; ++j) {
+    if (got[j - seg.in] || (only_new && !(*only_new)[j])) continue;
+    for (int d = 1; d < seg.out - seg.in; ++d) {
+      const int cand[2] = {j - d, j + d};
+      bool done = false;
+      for (int c : cand) {
+        if (c > seg.in && c < seg.out && got[c - seg.in]) {
+          pairs[j].push_back(pairs[c].back());
+          ++added;
+          done = true;
+          break;
+        }
+      }
+      if (done) break;
+    }
+  }
+  return true;
+}
+
+}  // namespace ranav

@@ -1,0 +1,65 @@
+// EGO-Planner's {p, v} anchor pairs (Zhou et al., RA-L 2021, Section III-A;
+// shared/notes/ego-planner.md step 2): for every run of control points that
+// lie in obstacles, a collision-free guide path is searched between the free
+// control points on either side, and each colliding Q_j gets a point p on the
+// obstacle surface and a unit direction v towards the guide path.
+#pragma once
+#include <vector>
+
+#include "baselines/astar/astar.hpp"
+#include "common/params.hpp"
+#include "planning/occupancy_lookup.hpp"
+#include "trajectory/cost_terms.hpp"
+#include "trajectory/uniform_bspline.hpp"
+
+namespace ranav {
+
+/// Parameters of the anchor-pair generation.
+struct AnchorPairParams {
+  double check_fraction = 2.0 / 3.0;  // fraction of the control polygon examined (EGO: the nearest 2/3)
+  int guide_max_expansions = 20000;   // expansion cap of one guide A* (replaces EGO's wall-clock limit)
+  void describe(ParamTable& t);
+};
+
+/// A run of colliding control points: Q_in and Q_out are free, every Q_j with
+/// in < j < out is blocked.
+struct CollisionSegment {
+  int in = 0;
+  int out = 0;
+};
+
+/// Finds the runs of blocked control points among Q_first .. Q_last (inclusive);
+/// a run reaching Q_last is closed by the first free point after it (none: dropped).
+std::vector<CollisionSegment> find_collision_segments(const ControlPoints& q,
+                                                      const OccupancyGrid& grid, int first,
+                                                      int last);
+
+/// Builds anchor pairs with a reusable guide-path search.
+class AnchorPairBuilder {
+ public:
+  explicit AnchorPairBuilder(AnchorPairParams params = {});
+
+  /// Adds pairs to `pairs` (size N) for every collision segment among the
+  /// free control points of `q` (the first and last kBsplineDegree are fixed
+  /// and only the first check_fraction is examined). Only control points in
+  /// `only_new` (when not null: entry j != 0) get pairs. Returns false when a
+  /// guide path cannot be found (the plan fails), true otherwise; `added`
+  /// counts the pairs added.
+  bool build(const ControlPoints& q, const OccupancyGrid& grid, AnchorPairs& pairs,
+             int* added = nullptr, const std::vector<char>* only_new = nullptr);
+
+  /// The last index examined for N control points.
+  int last_checked(int n) const;
+
+  const AnchorPairParams& params() const { return params_; }
+
+ private:
+  bool pairs_for_segment(const ControlPoints& q, const OccupancyGrid& grid,
+                         const CollisionSegment& seg, AnchorPairs& pairs, int& added,
+                         const std::vector<char>* only_new);
+
+  AnchorPairParams params_;
+  AStarSearch search_;
+};
+
+}  // namespace ranav

@@ -1,0 +1,147 @@
+#include "planning/front_end.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "planning/rebound_optimizer.hpp"
+#include "trajectory/bspline_fit.hpp"
+
+namespace ranav {
+
+void FrontEndParams::describe(ParamTable& t) {
+  t.add("ctrl_pt_dist", ctrl_pt_dist, "spacing of the initial path's samples [m] (EGO: 0.4)", 0.01,
+        10);
+  t.add("ts_factor", ts_factor, "knot interval = ctrl_pt_dist / v_max x this (EGO: 1.2)", 0.1, 10);
+  t.add("min_segments", min_segments, "fewest segments of an initial path", 4, 1000);
+  t.add("replan_sample_dt", replan_sample_dt,
+        "time step when sampling the previous trajectory for a replan [s]", 1e-3, 1);
+}
+
+double polyline_length(const std::vector<Vec2>& pts) {
+  double len = 0.0;
+  for (size_t i = 1; i < pts.size(); ++i) len += (pts[i] - pts[i - 1]).norm();
+  return len;
+}
+
+std::vector<Vec2> resample_polyline(const std::vector<Vec2>& pts, int segments) {
+  std::vector<Vec2> out;
+  out.reserve(segments + 1);
+  const double total = polyline_length(pts);
+  out.push_back(pts.front());
+  size_t k = 1;
+  double acc = 0.0;  // arc length at pts[k - 1]
+  for (int s = 1; s < segments; ++s) {
+    const double target = total * s / segments;
+    while (k + 1 < pts.size() && acc + (pts[k] - pts[k - 1]).norm() < target) {
+      acc += (pts[k] - pts[k - 1]).norm();
+      ++k;
+    }
+    const double seg = (pts[k] - pts[k - 1]).norm();
+    const double u = seg > 0.0 ? std::clamp((target - acc) / seg, 0.0, 1.0) : 0.0;
+    out.push_back(pts[k - 1] + u * (pts[k] - pts[k - 1]));
+  }
+  out.push_back(pts.back());
+  return out;
+}
+
+double trapezoid_duration(double dist, double v_max, double a_max) {
+  if (dist <= v_max * v_max / a_max) return 2.0 * std::sqrt(dist / a_max);
+  return dist / v_max + v_max / a_max;
+}
+
+namespace {
+
+/// Quintic with position, velocity and acceleration given at both ends.
+struct Quintic {
+  Eigen::Matrix<double, 2, 6> c;  // p(s) = sum c_k s^k, s in [0, T]
+  Quintic(const Vec2& p0, const Vec2& v0, const Vec2& a0, const Vec2& p1, const Vec2& v1,
+          const Vec2& a1, double T) {
+    const double T2 = T * T, T3 = T2 * T, T4 = T3 * T, T5 = T4 * T;
+    c.col(0) = p0;
+    c.col(1) = v0;
+    c.col(2) = 0.5 * a0;
+    const Vec2 d = p1 - p0 - v0 * T - 0.5 * a0 * T2;
+    const Vec2 dv = v1 - v0 - a0 * T;
+    const Vec2 da = a1 - a0;
+    c.col(3) = (10.0 * d - 4.0 * dv * T + 0.5 * da * T2) / T3;
+    c.col(4) = (-15.0 * d + 7.0 * dv * T - da * T2) / T4;
+    c.col(5) = (6.0 * d - 3.0 * dv * T + 0.5 * da * T2) / T5;
+  }
+  Vec2 at(double s) const {
+    Vec2 p = c.col(5);
+    for (int k = 4; k >= 0; --k) p = p * s + c.col(k);
+    return p;
+  }
+};
+
+UniformBspline fit_and_pin(const std::vector<Vec2>& pts, const FrontEndRequest& req, double ts) {
+  UniformBspline s =
+      fit_uniform_bspline(pts, req.start.v, req.target_vel, req.start.a, Vec2::Zero(), ts, req.t0);
+  ControlPoints q = s.control_points();
+  pin_start_state(q, ts, req.start.p, req.start.v, req.start.a);
+  return UniformBspline(q, ts, req.t0);
+}
+
+}  // namespace
+
+std::optional<UniformBspline> EgoFrontEnd::initial_trajectory(const FrontEndRequest& req) {
+  const double ts_nominal = params_.ctrl_pt_dist / req.v_max * params_.ts_factor;
+  if (!req.previous) {
+    const double dist = (req.target - req.start.p).norm();
+    const double T = std::max(trapezoid_duration(dist, req.v_max, req.a_max), 1e-3);
+    const int k = std::max(params_.min_segments, static_cast<int>(std::ceil(T / ts_nominal)));
+    const double ts = T / k;
+    const Quintic poly(req.start.p, req.start.v, req.start.a, req.target, req.target_vel,
+                       Vec2::Zero(), T);
+    std::vector<Vec2> pts;
+    pts.reserve(k + 1);
+    for (int i = 0; i <= k; ++i) pts.push_back(poly.at(T * i / k));
+    return fit_and_pin(pts, req, ts);
+  }
+  // Replan: what is left of the previous trajectory, then straight to the target.
+  std::vector<Vec2> path;
+  const double t_end = req.previous->end_time();
+  for (double t = req.t0; t < t_end; t += params_.replan_sample_dt)
+    path.push_back(req.previous->sample(t).p);
+  path.push_back(req.previous->sample(t_end).p);
+  path.push_back(req.target);
+  const int k = std::max(params_.min_segments,
+                         static_cast<int>(std::ceil(polyline_length(path) / params_.ctrl_pt_dist)));
+  return fit_and_pin(resample_polyline(path, k), req, ts_nominal);
+}
+
+RiskAStarFrontEnd::RiskAStarFrontEnd(FrontEndParams params, RAStarParams rastar,
+                                     RiskInitialisationParams init, bool shift)
+    : params_(params), init_(init), shift_(shift), search_(rastar), fallback_(params) {}
+
+std::optional<UniformBspline> RiskAStarFrontEnd::initial_trajectory(const FrontEndRequest& req) {
+  if (!req.risk) return fallback_.initial_trajectory(req);
+  const RiskSnapshot& snap = *req.risk;
+  const OccupancyGrid& occ = snap.occupancy;
+  const Cell start = occ.world_to_cell(req.start.p);
+  const Cell goal = occ.world_to_cell(req.target);
+  if (!occ.in_bounds(start) || !occ.in_bounds(goal) || occ[start] != 0 || occ[goal] != 0)
+    return fallback_.initial_trajectory(req);
+  const RAStarResult r = search_.search(occ, snap.risk, snap.dynamic, start, goal);
+  if (r.status != RAStarResult::Status::Found || r.points.size() < 2)
+    return fallback_.initial_trajectory(req);
+  std::vector<Vec2> path = r.points;
+  path.front() = req.start.p;
+  path.back() = req.target;
+  const double ts = params_.ctrl_pt_dist / req.v_max * params_.ts_factor;
+  const int k = std::max(params_.min_segments,
+                         static_cast<int>(std::ceil(polyline_length(path) / params_.ctrl_pt_dist)));
+  UniformBspline s = fit_and_pin(resample_polyline(path, k), req, ts);
+  if (!shift_) return s;
+  // eq. 13 (errata 16): shift along -grad R where R >= R_thresh.
+  ControlPoints q = s.control_points();
+  const RiskGridMap& risk = snap.risk;
+  const RiskFn fn = [&risk](const Vec2& p, Vec2* grad) {
+    if (grad) *grad = risk.gradient_at(p);
+    return risk.risk_at(p);
+  };
+  shift_along_risk_gradient(q, fn, init_);
+  return UniformBspline(q, ts, req.t0);
+}
+
+}  // namespace ranav

@@ -1,0 +1,231 @@
+#include "planning/local_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "planning/emergency_stop.hpp"
+
+namespace ranav {
+
+void FsmParams::describe(ParamTable& t) {
+  t.add("rate_hz", rate_hz, "FSM execution checks per second (EGO: 100)", 1, 10000);
+  t.add("planning_horizon", planning_horizon, "distance of the local target [m] (EGO: 7.5)", 0.5,
+        1000);
+  t.add("thresh_replan", thresh_replan,
+        "distance travelled since the trajectory's start before a replan [m] (EGO: 1.5)", 0, 1000);
+  t.add("thresh_no_replan", thresh_no_replan,
+        "no replan within this distance of the goal [m] (EGO: 2.0)", 0, 1000);
+  t.add("stop_speed", stop_speed, "speed below which the emergency stop has ended [m/s]", 0, 10);
+  t.add("give_up_after_s", give_up_after_s,
+        "seconds without getting closer to the goal before the plan is declared infeasible", 0.1,
+        1e6);
+  t.add("progress_epsilon", progress_epsilon, "approach to the goal that counts as progress [m]",
+        0, 100);
+}
+
+const char* to_string(FsmState s) {
+  switch (s) {
+    case FsmState::Init: return "INIT";
+    case FsmState::WaitTarget: return "WAIT_TARGET";
+    case FsmState::GenNewTraj: return "GEN_NEW_TRAJ";
+    case FsmState::ReplanTraj: return "REPLAN_TRAJ";
+    case FsmState::ExecTraj: return "EXEC_TRAJ";
+    case FsmState::EmergencyStop: return "EMERGENCY_STOP";
+  }
+  return "?";
+}
+
+LocalPlanner::LocalPlanner(LocalPlannerParams params, LocalPlannerVariant variant)
+    : params_(std::move(params)), variant_(std::move(variant)) {
+  if (variant_.risk_front_end)
+    front_end_ = std::make_unique<RiskAStarFrontEnd>(params_.front_end, params_.rastar,
+                                                     params_.init, variant_.shift_eq13);
+  else
+    front_end_ = std::make_unique<EgoFrontEnd>(params_.front_end);
+  params_.rebound.use_risk = variant_.risk_term;
+  back_end_ = std::make_unique<ReboundOptimizer>(params_.rebound, params_.anchors);
+}
+
+void LocalPlanner::reset(const RobotState& start, const Vec2& goal, const RobotLimits& limits) {
+  limits_ = limits;
+  start_ = start.p;
+  goal_ = goal;
+  world_ = std::make_unique<WorldModel>(params_.world, variant_.semantic, limits.radius);
+  state_ = FsmState::WaitTarget;  // INIT ends once the trial has given the goal
+  traj_.reset();
+  last_scan_t_ = -1.0;
+  next_safety_t_ = start.t;
+  best_goal_dist_ = (goal - start.p).norm();
+  best_goal_time_ = start.t;
+}
+
+Vec2 LocalPlanner::local_target(const Vec2& p) const {
+  const Vec2 d = goal_ - start_;
+  const double len = d.norm();
+  Vec2 target = goal_;
+  if (len > 1e-9) {
+    const Vec2 u = d / len;
+    const double s_p = (p - start_).dot(u);
+    const double e = std::abs(cross2(u, p - start_));
+    const double h = params_.fsm.planning_horizon;
+    const double s = std::max(0.0, s_p + std::sqrt(std::max(0.0, h * h - e * e)));
+    if (s < len) target = start_ + s * u;
+  }
+  // A target in an inflated obstacle fixes the spline's end there: move it
+  // back towards the robot to the first free point.
+  const OccupancyGrid& grid = world_->occupancy();
+  const Vec2 back = p - target;
+  const double blen = back.norm();
+  const double step = grid.resolution();
+  for (double s = 0.0; s < blen && is_blocked(grid, target); s += step)
+    target = target + back / blen * std::min(step, blen - s);
+  return target;
+}
+
+PlanResult LocalPlanner::ok() {
+  PlanResult r;
+  r.status = PlanResult::Status::Ok;
+  r.trajectory = traj_;
+  return r;
+}
+
+bool LocalPlanner::make_plan(double t, const TrajectoryPoint& start, bool replan,
+                             std::string& why) {
+  const Vec2 target = local_target(start.p);
+  Vec2 target_vel = Vec2::Zero();
+  const double brake = limits_.v_max * limits_.v_max / (2.0 * limits_.a_max);
+  if ((goal_ - target).norm() >= brake) target_vel = (goal_ - start_).normalized() * limits_.v_max;
+
+  FrontEndRequest req;
+  req.t0 = t;
+  req.start = start;
+  req.target = target;
+  req.target_vel = target_vel;
+  req.previous = replan ? traj_.get() : nullptr;
+  req.v_max = limits_.v_max;
+  req.a_max = limits_.a_max;
+  std::optional<RiskSnapshot> snap;
+  if (front_end_->needs_risk() || variant_.risk_term) {
+    snap = world_->risk_snapshot(start.p, target);
+    req.risk = &*snap;
+  }
+  std::optional<UniformBspline> spline = front_end_->initial_trajectory(req);
+  if (!spline) {
+    why = "front end: no initial path";
+    return false;
+  }
+  PredictedObjects predicted;
+  ReboundProblem problem;
+  problem.grid = &world_->occupancy();
+  problem.v_max = limits_.v_max;
+  problem.a_max = limits_.a_max;
+  problem.end_vel = target_vel;
+  if (variant_.risk_term && snap && !snap->predicted.objects.empty()) {
+    // errata 14: the active set of Jr is fixed before the solve.
+    predicted = snap->predicted;
+    const RiskGridMap& risk = snap->risk;
+    const RiskFn fn = [&risk](const Vec2& p, Vec2* grad) {
+      if (grad) *grad = risk.gradient_at(p);
+      return risk.risk_at(p);
+    };
+    predicted.active = risk_active_set(spline->control_points(), fn, params_.init.R_thresh);
+    problem.predicted = &predicted;
+  }
+  const ReboundResult r = back_end_->optimize(*spline, problem);
+  if (r.status != ReboundStatus::Ok) {
+    why = std::string("back end: ") + to_string(r.status);
+    return false;
+  }
+  traj_ = std::make_shared<UniformBspline>(std::move(*spline));
+  traj_start_pos_ = start.p;
+  return true;
+}
+
+PlanResult LocalPlanner::plan(const PlannerInput& in) {
+  if (!world_) reset(in.state, in.goal, in.limits);
+  if (in.scan && in.scan->t != last_scan_t_) {
+    world_->update(*in.scan);
+    last_scan_t_ = in.scan->t;
+  }
+  PlanResult keep;
+  if (last_scan_t_ < 0.0) return keep;  // nothing seen yet
+  const double t = in.t;
+
+  // A goal that the robot stops approaching cannot be reached (e.g. inside a building).
+  const double dg = (in.state.p - goal_).norm();
+  if (dg < best_goal_dist_ - params_.fsm.progress_epsilon) {
+    best_goal_dist_ = dg;
+    best_goal_time_ = t;
+  } else if (t - best_goal_time_ > params_.fsm.give_up_after_s) {
+    PlanResult r;
+    r.status = PlanResult::Status::Infeasible;
+    r.message = "no progress towards the goal for " + std::to_string(params_.fsm.give_up_after_s) +
+                " s (state " + to_string(state_) + ")";
+    return r;
+  }
+
+  std::string why;
+  PlanResult failed;
+  failed.status = PlanResult::Status::Failed;
+  switch (state_) {
+    case FsmState::Init:
+    case FsmState::WaitTarget:
+      state_ = FsmState::GenNewTraj;
+      [[fallthrough]];
+    case FsmState::GenNewTraj: {
+      TrajectoryPoint start{in.state.p, in.state.v, in.state.a};
+      if (make_plan(t, start, false, why)) {
+        state_ = FsmState::ExecTraj;
+        next_safety_t_ = t + 1.0 / params_.safety.rate_hz;
+        return ok();
+      }
+      failed.message = why;
+      return failed;
+    }
+    case FsmState::ReplanTraj: {
+      if (make_plan(t, traj_->sample(t), true, why)) {
+        state_ = FsmState::ExecTraj;
+        return ok();
+      }
+      state_ = FsmState::GenNewTraj;  // EGO: a failed replan starts over from odometry
+      failed.message = why;
+      return failed;
+    }
+    case FsmState::EmergencyStop:
+      if (in.state.v.norm() < params_.fsm.stop_speed) state_ = FsmState::GenNewTraj;
+      return keep;
+    case FsmState::ExecTraj:
+      break;
+  }
+
+  // EXEC_TRAJ: the safety check first (20 Hz), then the replanning thresholds.
+  if (t >= next_safety_t_) {
+    next_safety_t_ += 1.0 / params_.safety.rate_hz;
+    if (next_safety_t_ <= t) next_safety_t_ = t + 1.0 / params_.safety.rate_hz;
+    const SafetyVerdict v =
+        check_trajectory(*traj_, t, limits_.v_max, world_->occupancy(), params_.safety);
+    if (v.collision) {
+      const TrajectoryPoint now = traj_->sample(t);
+      if (make_plan(t, now, true, why)) return ok();
+      if (v.time - t < params_.safety.emergency_time) {
+        traj_ = make_braking_trajectory(now, t, limits_.a_max);
+        state_ = FsmState::EmergencyStop;
+        return ok();
+      }
+      state_ = FsmState::ReplanTraj;
+      failed.message = why;
+      return failed;
+    }
+  }
+  if (dg < params_.fsm.thresh_no_replan) return keep;
+  const bool ended = t >= traj_->end_time();
+  if (ended || (in.state.p - traj_start_pos_).norm() >= params_.fsm.thresh_replan) {
+    if (make_plan(t, traj_->sample(t), true, why)) return ok();
+    state_ = FsmState::GenNewTraj;
+    failed.message = why;
+    return failed;
+  }
+  return keep;
+}
+
+}  // namespace ranav

@@ -1,0 +1,100 @@
+// The replanning FSM that ego, ranav-rastar and ranav share: EGO-Planner's
+// state machine (Zhou et al., RA-L 2021; shared/notes/ego-planner.md step 5)
+// with its defects fixed (simulated time only, a braking profile for the
+// emergency stop). The planners differ only in the strategy objects it is
+// built with: the world model (occupancy only, or with perception and risk),
+// the front end and the back-end configuration.
+//
+// States: INIT, WAIT_TARGET, GEN_NEW_TRAJ, REPLAN_TRAJ, EXEC_TRAJ,
+// EMERGENCY_STOP. Every call (rate_hz, 100 Hz) checks the execution: no
+// replan within thresh_no_replan of the goal; a replan once thresh_replan has
+// been travelled since the current trajectory's start, starting from that
+// trajectory evaluated now. The safety check (20 Hz) samples the first 2/3
+// of the trajectory; on a collision it replans, and if that fails with the
+// collision closer than emergency_time the robot brakes at a_max.
+#pragma once
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "common/params.hpp"
+#include "planning/front_end.hpp"
+#include "planning/planner.hpp"
+#include "planning/rebound_optimizer.hpp"
+#include "planning/safety_check.hpp"
+#include "planning/world_model.hpp"
+
+namespace ranav {
+
+/// Parameters of the FSM (EGO's released defaults).
+struct FsmParams {
+  double rate_hz = 100.0;            // execution checks per second (EGO: 100)
+  double planning_horizon = 7.5;     // m, distance of the local target (EGO: 7.5)
+  double thresh_replan = 1.5;        // m travelled since the trajectory's start before a replan (EGO: 1.5)
+  double thresh_no_replan = 2.0;     // m from the goal within which no replan happens (EGO: 2.0)
+  double stop_speed = 0.1;           // m/s below which the emergency stop has ended
+  double give_up_after_s = 10.0;     // s without getting closer to the goal before the plan is infeasible
+  double progress_epsilon = 0.5;     // m closer to the goal that counts as progress
+  void describe(ParamTable& t);
+};
+
+/// Everything a local planner is configured with.
+struct LocalPlannerParams {
+  FsmParams fsm;
+  SafetyCheckParams safety;
+  FrontEndParams front_end;
+  AnchorPairParams anchors;
+  ReboundParams rebound;
+  WorldModelParams world;
+  RAStarParams rastar;
+  RiskInitialisationParams init;
+};
+
+/// What distinguishes ego, ranav-rastar and ranav.
+struct LocalPlannerVariant {
+  std::string name;
+  bool semantic = false;       // perception, risk map (the RA-Nav planners)
+  bool risk_front_end = false; // R-A* front end instead of EGO's obstacle-blind path
+  bool shift_eq13 = false;     // control points shifted along -grad R (eq. 13)
+  bool risk_term = false;      // Jr in the back-end
+};
+
+/// The FSM states.
+enum class FsmState { Init, WaitTarget, GenNewTraj, ReplanTraj, ExecTraj, EmergencyStop };
+const char* to_string(FsmState s);
+
+/// The shared local planner.
+class LocalPlanner : public Planner {
+ public:
+  LocalPlanner(LocalPlannerParams params, LocalPlannerVariant variant);
+
+  void reset(const RobotState& start, const Vec2& goal, const RobotLimits& limits) override;
+  double rate_hz() const override { return params_.fsm.rate_hz; }
+  PlanResult plan(const PlannerInput& in) override;
+
+  FsmState state() const { return state_; }
+  /// The local target on the straight start-goal line, `planning_horizon` from p.
+  Vec2 local_target(const Vec2& p) const;
+  const WorldModel* world() const { return world_.get(); }
+
+ private:
+  /// Front end + back-end from `start` at time t; stores the result in traj_.
+  bool make_plan(double t, const TrajectoryPoint& start, bool replan, std::string& why);
+  PlanResult ok();
+
+  LocalPlannerParams params_;
+  LocalPlannerVariant variant_;
+  std::unique_ptr<FrontEnd> front_end_;
+  std::unique_ptr<ReboundOptimizer> back_end_;
+  std::unique_ptr<WorldModel> world_;
+  RobotLimits limits_;
+  Vec2 start_ = Vec2::Zero(), goal_ = Vec2::Zero();
+  FsmState state_ = FsmState::Init;
+  TrajectoryPtr traj_;
+  Vec2 traj_start_pos_ = Vec2::Zero();
+  double last_scan_t_ = -1.0;
+  double next_safety_t_ = 0.0;
+  double best_goal_dist_ = 0.0, best_goal_time_ = 0.0;
+};
+
+}  // namespace ranav

@@ -1,0 +1,193 @@
+#include "planning/rebound_optimizer.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "trajectory/time_reallocation.hpp"
+
+namespace ranav {
+
+void add_params_except(ParamTable& dst, const ParamTable& src,
+                       const std::vector<std::string>& skip, const std::string& prefix) {
+  for (const ParamInfo& e : src.entries()) {
+    if (std::find(skip.begin(), skip.end(), e.key) != skip.end()) continue;
+    const std::string key = prefix + e.key;
+    switch (e.kind) {
+      case ParamInfo::Kind::Double: dst.add(key, *static_cast<double*>(e.ptr), e.doc, e.lo, e.hi); break;
+      case ParamInfo::Kind::Int: dst.add(key, *static_cast<int*>(e.ptr), e.doc, e.lo, e.hi); break;
+      case ParamInfo::Kind::Bool: dst.add(key, *static_cast<bool*>(e.ptr), e.doc); break;
+      case ParamInfo::Kind::String:
+        dst.add(key, *static_cast<std::string*>(e.ptr), e.doc, e.choices);
+        break;
+    }
+  }
+}
+
+void ReboundParams::describe(ParamTable& t) {
+  ParamTable opt;
+  optimizer.describe(opt);
+  add_params_except(t, opt, {"v_max", "a_max"});  // the robot's limits, from the scenario
+  t.add("max_collision_doublings", max_collision_doublings,
+        "re-solves with lambda_collision doubled after a colliding result (EGO: 3)", 0, 100);
+  t.add("max_reallocations", max_reallocations, "time-reallocation rounds per plan", 0, 100);
+  t.add("realloc_tolerance", realloc_tolerance,
+        "relative excess over v_max/a_max that triggers time reallocation (EGO: 0.05)", 0, 10);
+  t.add("collision_sample_step", collision_sample_step,
+        "spacing of the back-end's collision check [m]", 1e-3, 1);
+}
+
+const char* to_string(ReboundStatus s) {
+  switch (s) {
+    case ReboundStatus::Ok: return "ok";
+    case ReboundStatus::GuideFailed: return "no guide path";
+    case ReboundStatus::CollisionAfterRebound: return "collision after rebound";
+    case ReboundStatus::CollisionAfterRefine: return "collision after refinement";
+  }
+  return "?";
+}
+
+void pin_start_state(ControlPoints& q, double ts, const Vec2& p, const Vec2& v, const Vec2& a) {
+  // p = (Q0 + 4Q1 + Q2)/6, v = (Q2 - Q0)/(2ts), a = (Q0 - 2Q1 + Q2)/ts^2
+  const Vec2 q1 = p - a * (ts * ts / 6.0);
+  const Vec2 sum = a * (ts * ts) + 2.0 * q1;
+  const Vec2 diff = 2.0 * ts * v;
+  q.col(0) = 0.5 * (sum - diff);
+  q.col(1) = q1;
+  q.col(2) = 0.5 * (sum + diff);
+}
+
+ReboundOptimizer::ReboundOptimizer(ReboundParams params, AnchorPairParams anchor_params)
+    : params_(params), anchors_(anchor_params) {}
+
+bool ReboundOptimizer::spline_collides(const UniformBspline& s, const OccupancyGrid& grid) const {
+  const int n = s.num_control_points();
+  // The examined part ends where the last examined control point's influence ends.
+  const int last = anchors_.last_checked(n);
+  const double t_end = std::min(s.end_time(), s.start_time() + (last + 1) * s.ts());
+  const double v = std::max(s.max_velocity_hull(), 1e-3);
+  const double dt = params_.collision_sample_step / v;
+  const int steps = static_cast<int>(std::ceil((t_end - s.start_time()) / dt));
+  for (int k = 0; k <= steps; ++k)
+    if (is_blocked(grid, s.position(std::min(t_end, s.start_time() + k * dt)))) return true;
+  return false;
+}
+
+namespace {
+
+/// Control points that lie in an obstacle none of their pairs accounts for
+/// (behind no pair's plane): EGO's "new obstacle" test of the rebound.
+std::vector<char> newly_colliding(const ControlPoints& q, const OccupancyGrid& grid,
+                                  const AnchorPairs& pairs, int last, bool& any) {
+  std::vector<char> mask(q.cols(), 0);
+  any = false;
+  for (int i = kBsplineDegree; i <= last; ++i) {
+    if (!is_blocked(grid, q.col(i))) continue;
+    bool known = false;
+    for (const AnchorPair& ap : pairs[i])
+      if ((q.col(i) - ap.p).dot(ap.v) <= 0.0) known = true;
+    if (!known) {
+      mask[i] = 1;
+      any = true;
+    }
+  }
+  return mask;
+}
+
+}  // namespace
+
+ReboundResult ReboundOptimizer::optimize(UniformBspline& spline, const ReboundProblem& problem) {
+  ReboundResult res;
+  const OccupancyGrid& grid = *problem.grid;
+  const double ts = spline.ts();
+  const double t0 = spline.start_time();
+  ControlPoints q = spline.control_points();
+  const int n = static_cast<int>(q.cols());
+  if (n <= 2 * kBsplineDegree) return res;  // nothing to optimise
+  const int last = anchors_.last_checked(n);
+
+  BsplineOptimizerParams op = params_.optimizer;
+  op.v_max = problem.v_max;
+  op.a_max = problem.a_max;
+  const bool risk_on = params_.use_risk && problem.predicted && !problem.predicted->objects.empty();
+
+  AnchorPairs pairs(n);
+  if (!anchors_.build(q, grid, pairs)) {
+    res.status = ReboundStatus::GuideFailed;
+    return res;
+  }
+  CostTerms terms;
+  terms.ts = ts;
+  terms.start_time = t0;
+  terms.collision = &pairs;
+  terms.risk = risk_on ? problem.predicted : nullptr;
+
+  // Rebound: new pairs and a restart whenever the iterate enters an obstacle
+  // no pair accounts for.
+  bool guide_failed = false;
+  const RestartHook hook = [&](const ControlPoints& qe) {
+    bool any = false;
+    const std::vector<char> mask = newly_colliding(qe, grid, pairs, last, any);
+    if (!any) return false;
+    int added = 0;
+    if (!anchors_.build(qe, grid, pairs, &added, &mask)) guide_failed = true;
+    return added > 0;
+  };
+  for (;;) {
+    op.max_restarts = params_.optimizer.max_restarts - res.rebounds;
+    const OptimizeResult r = ranav::optimize(q, terms, op, hook);
+    res.rebounds += r.restarts;
+    res.evaluations += r.evaluations;
+    if (guide_failed) {
+      res.status = ReboundStatus::GuideFailed;
+      return res;
+    }
+    if (!spline_collides(UniformBspline(q, ts, t0), grid)) break;
+    if (res.doublings >= params_.max_collision_doublings) {
+      res.status = ReboundStatus::CollisionAfterRebound;
+      spline = UniformBspline(q, ts, t0);
+      return res;
+    }
+    ++res.doublings;
+    op.lambda_collision *= 2.0;
+    bool any = false;
+    const std::vector<char> mask = newly_colliding(q, grid, pairs, last, any);
+    if (any && !anchors_.build(q, grid, pairs, nullptr, &mask)) {
+      res.status = ReboundStatus::GuideFailed;
+      return res;
+    }
+  }
+  spline = UniformBspline(q, ts, t0);
+
+  // Refinement with time reallocation (EGO step 4).
+  TimeReallocationParams tp;
+  tp.v_max = problem.v_max;
+  tp.a_max = problem.a_max;
+  tp.tolerance = params_.realloc_tolerance;
+  const TrajectoryPoint start = spline.sample(t0);
+  BoundaryDerivatives bd;
+  bd.start_vel = start.v;
+  bd.start_acc = start.a;
+  bd.end_vel = problem.end_vel;
+  const BsplineOptimizerParams refine = op.for_refinement();
+  for (int round = 0; round < params_.max_reallocations; ++round) {
+    const TimeReallocation tr = reallocate_time(spline, tp, &bd);
+    if (!tr.stretched) break;
+    ++res.reallocations;
+    ControlPoints qr = spline.control_points();
+    pin_start_state(qr, spline.ts(), start.p, start.v, start.a);
+    const FitReference ref{UniformBspline(qr, spline.ts(), t0).knot_points()};
+    CostTerms rt;
+    rt.ts = spline.ts();
+    rt.start_time = t0;
+    rt.fitness = &ref;
+    rt.risk = terms.risk;
+    const OptimizeResult r = ranav::optimize(qr, rt, refine);
+    res.evaluations += r.evaluations;
+    spline = UniformBspline(qr, rt.ts, t0);
+  }
+  if (res.reallocations > 0 && spline_collides(spline, grid))
+    res.status = ReboundStatus::CollisionAfterRefine;
+  return res;
+}
+
+}  // namespace ranav

@@ -1,0 +1,92 @@
+// The back-end shared by ego, ranav-rastar and ranav: EGO-Planner's rebound
+// loop (Zhou et al., RA-L 2021, Section III-B/C; shared/notes/ego-planner.md
+// steps 3-4) around the B-spline optimiser of src/trajectory, with RA-Nav's
+// optional dynamic-risk term Jr (paper eq. 14, 19-20 as corrected in
+// shared/notes/paper-errata.md items 14-15).
+//
+//   rebound:  min  ls Js + lc Jc + ld Jd (+ lr Jr), restarted when a control
+//             point enters an obstacle no anchor pair accounts for (<= 20
+//             times); a colliding result is re-solved with lc doubled (<= 3)
+//   refine:   when |v| or |a| exceeds its limit by > 5 %, stretch the knot
+//             interval (time reallocation) and min ls Js + lfit Jfit + ld Jd
+//             (+ lr Jr); a collision after refinement fails the plan.
+#pragma once
+#include <string>
+
+#include "common/params.hpp"
+#include "planning/anchor_pairs.hpp"
+#include "planning/occupancy_lookup.hpp"
+#include "trajectory/bspline_optimizer.hpp"
+#include "trajectory/cost_terms.hpp"
+#include "trajectory/uniform_bspline.hpp"
+
+namespace ranav {
+
+/// Parameters of the rebound loop (EGO's released defaults); the weights and
+/// solver settings are the optimiser's (its v_max/a_max come from the robot).
+struct ReboundParams {
+  BsplineOptimizerParams optimizer;   // weights, dist0, C, forms, L-BFGS settings, max_restarts
+  bool use_risk = false;              // Jr on (ranav) or off (ego, ranav-rastar)
+  int max_collision_doublings = 3;    // re-solves with lambda_collision doubled after a colliding result
+  int max_reallocations = 3;          // time-reallocation + refine rounds per plan
+  double realloc_tolerance = 0.05;    // relative excess over v_max/a_max that triggers reallocation
+  double collision_sample_step = 0.05;  // m between samples of the back-end's collision check
+  void describe(ParamTable& t);
+};
+
+/// Why a back-end run ended.
+enum class ReboundStatus {
+  Ok,
+  GuideFailed,            // no guide path around a colliding segment
+  CollisionAfterRebound,  // still colliding after every lambda_collision doubling
+  CollisionAfterRefine    // the refined spline collides (EGO fails the plan)
+};
+const char* to_string(ReboundStatus s);
+
+/// What a back-end run did.
+struct ReboundResult {
+  ReboundStatus status = ReboundStatus::Ok;
+  int rebounds = 0;
+  int doublings = 0;
+  int reallocations = 0;
+  int evaluations = 0;
+};
+
+/// The problem handed to the back-end besides the spline.
+struct ReboundProblem {
+  const OccupancyGrid* grid = nullptr;         // inflated occupancy
+  const PredictedObjects* predicted = nullptr;  // moving objects for Jr (null or empty: none)
+  double v_max = 2.0;
+  double a_max = 3.0;
+  Vec2 end_vel = Vec2::Zero();  // end velocity kept by time reallocation
+};
+
+/// One back-end; keeps its guide-path search buffers between calls.
+class ReboundOptimizer {
+ public:
+  ReboundOptimizer(ReboundParams params, AnchorPairParams anchor_params);
+
+  /// Optimises `spline` in place (its first and last three control points fixed).
+  ReboundResult optimize(UniformBspline& spline, const ReboundProblem& problem);
+
+  /// True when the spline's samples over its examined part hit the grid.
+  bool spline_collides(const UniformBspline& s, const OccupancyGrid& grid) const;
+
+  const ReboundParams& params() const { return params_; }
+
+ private:
+  ReboundParams params_;
+  AnchorPairBuilder anchors_;
+};
+
+/// Replaces Q_0..Q_2 so that the spline starts exactly at (p, v, a): a least-
+/// squares fit only approximates its end rows, and a replan must not jump.
+void pin_start_state(ControlPoints& q, double ts, const Vec2& p, const Vec2& v, const Vec2& a);
+
+/// Adds every entry of `src` whose key is not in `skip` to `dst`, its key
+/// prefixed by `prefix` (a member struct's fields, without the ones its owner
+/// sets itself, in the owner's flat key space).
+void add_params_except(ParamTable& dst, const ParamTable& src, const std::vector<std::string>& skip,
+                       const std::string& prefix = "");
+
+}  // namespace ranav

@@ -1,0 +1,38 @@
+#include "planning/safety_check.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ranav {
+
+void SafetyCheckParams::describe(ParamTable& t) {
+  t.add("safety_rate_hz", rate_hz, "safety checks per second (EGO: 20)", 0.1, 1000);
+  t.add("safety_horizon_fraction", horizon_fraction,
+        "fraction of the trajectory checked, from its start (EGO: 2/3)", 0.01, 1);
+  t.add("safety_sample_step", sample_step_m, "spacing of the check's samples [m]", 1e-3, 1);
+  t.add("emergency_time", emergency_time,
+        "a collision this close [s] stops the robot when replanning fails (EGO: 1.0)", 0, 100);
+}
+
+SafetyVerdict check_trajectory(const Trajectory& traj, double now, double v_bound,
+                               const OccupancyGrid& grid, const SafetyCheckParams& params) {
+  SafetyVerdict out;
+  const double t0 = std::max(now, traj.start_time());
+  const double t1 = traj.start_time() + params.horizon_fraction * (traj.end_time() - traj.start_time());
+  if (t1 <= t0) return out;
+  const double dt = params.sample_step_m / std::max(v_bound, 1e-3);
+  const int n = static_cast<int>(std::ceil((t1 - t0) / dt));
+  for (int i = 0; i <= n; ++i) {
+    const double t = std::min(t0 + i * dt, t1);
+    const Vec2 p = traj.sample(t).p;
+    if (is_blocked(grid, p)) {
+      out.collision = true;
+      out.time = t;
+      out.point = p;
+      return out;
+    }
+  }
+  return out;
+}
+
+}  // namespace ranav

@@ -1,0 +1,32 @@
+// The safety check of EGO-Planner's FSM (20 Hz): sample the part of the
+// current trajectory still to come, up to a fraction of its duration, in the
+// latest inflated occupancy grid.
+#pragma once
+#include "common/params.hpp"
+#include "planning/occupancy_lookup.hpp"
+#include "trajectory/trajectory.hpp"
+
+namespace ranav {
+
+/// Parameters of the safety check.
+struct SafetyCheckParams {
+  double rate_hz = 20.0;                 // checks per simulated second
+  double horizon_fraction = 2.0 / 3.0;   // fraction of the trajectory's duration checked (from its start)
+  double sample_step_m = 0.05;           // spatial sampling step (half a map cell at 0.1 m)
+  double emergency_time = 1.0;           // s: a collision closer than this stops the robot when replanning fails
+  void describe(ParamTable& t);
+};
+
+/// What the check found.
+struct SafetyVerdict {
+  bool collision = false;
+  double time = 0.0;  // absolute time of the first blocked sample
+  Vec2 point = Vec2::Zero();
+};
+
+/// Samples `traj` from time `now` to start + horizon_fraction x duration with
+/// about sample_step_m between samples (from its speed bound `v_bound`).
+SafetyVerdict check_trajectory(const Trajectory& traj, double now, double v_bound,
+                               const OccupancyGrid& grid, const SafetyCheckParams& params);
+
+}  // namespace ranav

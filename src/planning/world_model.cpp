@@ -1,0 +1,114 @@
+#include "planning/world_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "planning/rebound_optimizer.hpp"
+
+namespace ranav {
+
+WorldModelParams::WorldModelParams() {
+  map.mode = "ego";
+  tracker.occlusion.enabled = true;
+}
+
+void WorldModelParams::describe_occupancy(ParamTable& t) {
+  ParamTable m;
+  map.describe(m);
+  // The inflation is the robot's radius plus obstacle_inflation.
+  add_params_except(t, m, {"map_inflation_m"});
+  t.add("obstacle_inflation", obstacle_inflation,
+        "inflation beyond the robot radius [m] (EGO: 0.099, one cell)", 0, 10);
+}
+
+void WorldModelParams::describe_semantic(ParamTable& t) {
+  ParamTable tr;
+  tracker.describe(tr);
+  add_params_except(t, tr, {"map_mode", "map_window_m", "map_resolution", "map_inflation_m",
+                            "map_ego_box_half_m", "map_l_hit", "map_l_miss", "map_l_min",
+                            "map_l_max", "map_l_occupied"});
+  ParamTable rp;
+  risk.describe(rp);
+  add_params_except(t, rp, {"resolution"}, "risk_");  // the raster follows the occupancy grid
+  t.add("occlusion_sigma_m", occlusion_sigma_m,
+        "extent of the Type III source placed at an occlusion corner [m]", 0.01, 100);
+  t.add("risk_margin_m", risk_margin_m, "margin of the risk raster around start and target [m]",
+        0, 100);
+}
+
+WorldModel::WorldModel(const WorldModelParams& params, bool semantic, double robot_radius)
+    : params_(params), map_([&] {
+        OccupancyParams m = params.map;
+        m.inflation_m = robot_radius + params.obstacle_inflation;
+        return m;
+      }()) {
+  if (semantic) {
+    tracker_ = std::make_unique<ScanTracker>(params_.tracker);
+    tracker_->set_seen_map(&map_);
+  }
+}
+
+void WorldModel::update(const Scan& scan) {
+  map_.update(scan);
+  if (tracker_) tracker_->update(scan);
+}
+
+const std::vector<PerceivedObject>& WorldModel::objects() const {
+  static const std::vector<PerceivedObject> kNone;
+  return tracker_ ? tracker_->objects() : kNone;
+}
+
+RiskSource risk_source_of(const PerceivedObject& o) {
+  RiskSource s;
+  s.position = o.position;
+  s.half_extent = o.half_extent.minCoeff() > 0.0 ? o.half_extent : Vec2(o.radius, o.radius);
+  s.yaw = o.yaw;
+  s.velocity = o.velocity;
+  s.cls = o.cls;
+  switch (o.type) {
+    case PerceivedType::I_Static: s.type = ObstacleType::I_Static; break;
+    case PerceivedType::II_Moving: s.type = ObstacleType::II_Moving; break;
+    case PerceivedType::III_TemporarilyStatic: s.type = ObstacleType::III_TemporarilyStatic; break;
+  }
+  return s;
+}
+
+RiskSnapshot WorldModel::risk_snapshot(const Vec2& a, const Vec2& b) const {
+  RiskSnapshot snap;
+  const OccupancyGrid& g = map_.grid();
+  const double m = params_.risk_margin_m;
+  Cell lo = g.world_to_cell(Vec2(std::min(a.x(), b.x()) - m, std::min(a.y(), b.y()) - m));
+  Cell hi = g.world_to_cell(Vec2(std::max(a.x(), b.x()) + m, std::max(a.y(), b.y()) + m));
+  lo.x = std::clamp(lo.x, 0, g.width() - 1);
+  lo.y = std::clamp(lo.y, 0, g.height() - 1);
+  hi.x = std::clamp(hi.x, 0, g.width() - 1);
+  hi.y = std::clamp(hi.y, 0, g.height() - 1);
+  const int w = hi.x - lo.x + 1, h = hi.y - lo.y + 1;
+  const Vec2 origin = g.origin() + Vec2(lo.x, lo.y) * g.resolution();
+  snap.occupancy = OccupancyGrid(w, h, g.resolution(), origin, 0);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) snap.occupancy(x, y) = g(lo.x + x, lo.y + y);
+  RiskParams rp = params_.risk;
+  rp.resolution = g.resolution();
+  snap.risk = RiskGridMap(w, h, g.resolution(), origin, rp);
+  for (const PerceivedObject& o : objects()) {
+    snap.risk.add_source(risk_source_of(o));
+    if (o.type == PerceivedType::II_Moving) {
+      snap.dynamic.push_back({o.position, o.velocity});
+      snap.predicted.objects.push_back({o.position, o.velocity, o.last_seen, o.radius});
+    }
+  }
+  if (tracker_) {
+    for (const OcclusionCorner& c : tracker_->occlusion_corners()) {
+      RiskSource s;
+      s.position = c.position;
+      s.half_extent = Vec2(params_.occlusion_sigma_m, params_.occlusion_sigma_m);
+      s.cls = SemanticClass::Person;  // what may step out of the shadow
+      s.type = ObstacleType::III_TemporarilyStatic;
+      snap.risk.add_source(s);
+    }
+  }
+  return snap;
+}
+
+}  // namespace ranav

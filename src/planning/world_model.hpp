@@ -1,0 +1,71 @@
+// What a local planner knows about the world, rebuilt from its scans only
+// (never ground truth): an inflated occupancy grid for every planner and,
+// for the RA-Nav planners, the perceived objects and occlusion corners of
+// ScanTracker, from which a risk snapshot is rasterised when a plan needs it.
+#pragma once
+#include <memory>
+#include <vector>
+
+#include "common/params.hpp"
+#include "perception/local_occupancy_map.hpp"
+#include "perception/scan_tracker.hpp"
+#include "planning/directional_factor.hpp"
+#include "planning/occupancy_lookup.hpp"
+#include "risk/risk_grid_map.hpp"
+#include "risk/risk_params.hpp"
+#include "trajectory/cost_terms.hpp"
+
+namespace ranav {
+
+/// How the planner's maps are built.
+struct WorldModelParams {
+  OccupancyParams map;              // mode "ego": the box is cleared and re-marked per scan
+  double obstacle_inflation = 0.099;  // m added to the robot radius (EGO: one cell less 1 mm)
+  // Semantic part (RA-Nav planners only).
+  ScanTrackerParams tracker;
+  RiskParams risk;
+  double occlusion_sigma_m = 1.0;  // m, extent of an occlusion corner's Type III source
+  double risk_margin_m = 3.0;      // m, margin of the risk raster around start and target
+  WorldModelParams();
+  /// The occupancy fields (every planner).
+  void describe_occupancy(ParamTable& t);
+  /// The semantic fields (RA-Nav planners).
+  void describe_semantic(ParamTable& t);
+};
+
+/// The risk of the region a plan needs, on a crop of the occupancy grid.
+struct RiskSnapshot {
+  OccupancyGrid occupancy;                      // the crop, same geometry as `risk`
+  RiskGridMap risk;
+  std::vector<DynamicObstacleState> dynamic;    // Type II objects for R-A*'s G term
+  PredictedObjects predicted;                   // Type II objects for Jr (active set empty)
+};
+
+/// The planner's world, updated from each scan.
+class WorldModel {
+ public:
+  /// `semantic` turns the tracker and the risk snapshot on.
+  WorldModel(const WorldModelParams& params, bool semantic, double robot_radius);
+
+  /// Integrates one scan.
+  void update(const Scan& scan);
+  /// The inflated occupancy grid (nonzero = blocked).
+  const OccupancyGrid& occupancy() const { return map_.grid(); }
+  const LocalOccupancyMap& map() const { return map_; }
+  bool semantic() const { return tracker_ != nullptr; }
+  /// Perceived objects (empty without the semantic part).
+  const std::vector<PerceivedObject>& objects() const;
+  /// Rasterises the risk over the box around `a` and `b` (plus the margin).
+  /// Needs the semantic part.
+  RiskSnapshot risk_snapshot(const Vec2& a, const Vec2& b) const;
+
+ private:
+  WorldModelParams params_;
+  LocalOccupancyMap map_;
+  std::unique_ptr<ScanTracker> tracker_;
+};
+
+/// The risk source of a perceived object.
+RiskSource risk_source_of(const PerceivedObject& o);
+
+}  // namespace ranav
