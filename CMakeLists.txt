@@ -77,7 +77,7 @@ ranav_module(pathbench src/pathbench DEPS ranav_planning ranav_astar ranav_dstar
 ranav_module(straight    baselines/straight DEPS ranav_planning)
 ranav_module(ego         baselines/ego   DEPS ranav_planning)
 ranav_module(sim         src/sim         DEPS ranav_world ranav_sensing ranav_planning ranav_control ranav_metrics
-                                              ranav_straight Threads::Threads)
+                                              ranav_straight ranav_ego Threads::Threads)
 ranav_module(render      render          DEPS ranav_sim ${OpenCV_LIBS} PkgConfig::OSMESA)
 ranav_module(app         src/app         DEPS ranav_sim ranav_render ranav_metrics ranav_pathbench CLI11::CLI11)
 
