@@ -1,0 +1,124 @@
+#include <catch2/catch.hpp>
+#include <ctime>
+
+#include "common/error.hpp"
+#include "perception/local_occupancy_map.hpp"
+#include "synthetic_scan.hpp"
+
+using namespace ranav;
+using namespace ranav::test;
+using CellState = LocalOccupancyMap::CellState;
+
+namespace {
+
+SensorSpec sensor(double res_deg = 0.5) {
+  SensorSpec s;
+  s.range = 10.0;
+  s.resolution_deg = res_deg;
+  return s;
+}
+
+OccupancyParams params(const std::string& mode) {
+  OccupancyParams p;
+  p.mode = mode;
+  return p;
+}
+
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+}  // namespace
+
+TEST_CASE("accumulate mode: hits occupied, rays clear, shadows stay unknown", "[perception][occupancy]") {
+  // A wall-like building face at y = 3 (from x = -2 to 2).
+  const std::vector<SynthObject> world{building(0, Vec2(0.0, 3.5), Vec2(2.0, 0.5))};
+  LocalOccupancyMap map(params("accumulate"));
+  map.update(make_scan(world, Vec2::Zero(), 0.0, sensor()));
+  CHECK(map.state(Vec2(0.0, 3.02)) == CellState::Occupied);
+  CHECK(map.state(Vec2(1.0, 3.02)) == CellState::Occupied);
+  CHECK(map.state(Vec2(0.0, 1.5)) == CellState::Free);
+  CHECK(map.state(Vec2(0.0, 5.0)) == CellState::Unknown);  // behind the face
+  CHECK(map.state(Vec2(100.0, 0.0)) == CellState::Unknown);  // outside the window
+  SECTION("inflation grows obstacles by its radius in queries and the exported grid") {
+    CHECK(map.occupied(Vec2(0.0, 3.05)));
+    CHECK(map.occupied(Vec2(0.0, 2.85)));   // 0.15 m in front of the face
+    CHECK_FALSE(map.occupied(Vec2(0.0, 2.65)));
+    CHECK_FALSE(map.occupied(Vec2(0.0, 5.0)));  // unknown is free
+    const Grid2D<uint8_t> g = map.to_grid();
+    for (const Vec2& p : {Vec2(0.0, 3.05), Vec2(0.0, 2.85), Vec2(0.0, 2.65), Vec2(-3.0, 1.0)}) {
+      const Cell c = g.world_to_cell(p);
+      REQUIRE(g.in_bounds(c));
+      CHECK((g[c] == LocalOccupancyMap::kOccupied) == map.occupied(p));
+    }
+    CHECK(g.resolution() == 0.1);
+  }
+}
+
+TEST_CASE("ego mode forgets cells outside the re-marked region, accumulate mode keeps them", "[perception][occupancy]") {
+  // Scan 1 sees a person at (0, 5). Scan 2: a building now hides that spot.
+  const std::vector<SynthObject> first{person(0, Vec2(0.0, 5.0))};
+  const std::vector<SynthObject> second{person(0, Vec2(0.0, 5.0)), building(1, Vec2(0.0, 2.5), Vec2(1.5, 0.3))};
+  LocalOccupancyMap acc(params("accumulate")), ego(params("ego"));
+  for (LocalOccupancyMap* m : {&acc, &ego}) m->update(make_scan(first, Vec2::Zero(), 0.0, sensor()));
+  const Vec2 person_face(0.0, 4.72);
+  CHECK(acc.occupied(person_face));
+  CHECK(ego.occupied(person_face));
+  for (LocalOccupancyMap* m : {&acc, &ego}) m->update(make_scan(second, Vec2::Zero(), 0.1, sensor()));
+  CHECK(acc.occupied(person_face));  // no ray reached it: memory kept
+  CHECK_FALSE(ego.occupied(person_face));  // cleared with the box, not re-marked
+  CHECK(ego.state(person_face) == CellState::Unknown);
+  CHECK(ego.occupied(Vec2(0.0, 2.22)));  // the new face is marked in both
+  CHECK(acc.occupied(Vec2(0.0, 2.22)));
+
+  SECTION("accumulate clears a cell once a ray passes through it") {
+    const std::vector<SynthObject> empty;
+    acc.update(make_scan(empty, Vec2::Zero(), 0.2, sensor()));
+    acc.update(make_scan(empty, Vec2::Zero(), 0.3, sensor()));
+    CHECK_FALSE(acc.occupied(person_face));
+    CHECK(acc.state(person_face) == CellState::Free);
+  }
+}
+
+TEST_CASE("the window rolls with the robot and keeps cells on a fixed lattice", "[perception][occupancy]") {
+  const std::vector<SynthObject> world{building(0, Vec2(3.0, 0.0), Vec2(0.5, 2.0))};
+  LocalOccupancyMap map(params("accumulate"));
+  map.update(make_scan(world, Vec2::Zero(), 0.0, sensor()));
+  const Vec2 face(2.53, 0.0);
+  REQUIRE(map.state(face) == CellState::Occupied);
+  const std::vector<SynthObject> empty;
+  // Move 4.37 m west: the face is still in the 20 m window; no ray reaches it.
+  map.update(make_scan(empty, Vec2(-4.37, 0.0), 0.1, sensor()));
+  CHECK(map.state(face) == CellState::Occupied);
+  CHECK(map.grid().origin().x() == Approx(std::floor(-4.37 / 0.1) * 0.1 - 10.0));
+  // Far enough east that the face left the window on the west side: dropped.
+  map.update(make_scan(empty, Vec2(-9.0, 0.0), 0.2, sensor(1.0)));
+  map.update(make_scan(empty, Vec2(-14.0, 0.0), 0.3, sensor(1.0)));
+  CHECK(map.state(face) == CellState::Unknown);
+}
+
+TEST_CASE("bad map settings are input errors", "[perception][occupancy]") {
+  OccupancyParams p;
+  p.mode = "memory";
+  CHECK_THROWS_AS(LocalOccupancyMap(p), InputError);
+}
+
+TEST_CASE("a 360-ray scan updates the map well under 1 ms", "[perception][occupancy]") {
+  std::vector<SynthObject> world;
+  for (int i = 0; i < 8; ++i) world.push_back(person(i, Vec2(4.0 * std::cos(i), 4.0 * std::sin(i))));
+  world.push_back(building(8, Vec2(0.0, 8.0), Vec2(6.0, 1.0)));
+  std::vector<Scan> scans;
+  for (int k = 0; k < 20; ++k) scans.push_back(make_scan(world, Vec2(0.05 * k, 0.0), 0.1 * k, sensor(1.0)));
+  REQUIRE(scans[0].rays.size() == 360);
+  for (const std::string mode : {"accumulate", "ego"}) {
+    LocalOccupancyMap map(params(mode));
+    const int reps = 100;
+    const double t0 = thread_cpu_seconds();
+    for (int r = 0; r < reps; ++r) map.update(scans[r % scans.size()]);
+    const double per_update_ms = (thread_cpu_seconds() - t0) / reps * 1e3;
+    INFO(mode << ": " << per_update_ms << " ms per update");
+    CHECK(per_update_ms < 1.0);
+  }
+}
