@@ -1,0 +1,51 @@
+#include "sensing/lidar2d.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/error.hpp"
+#include "world/world.hpp"
+
+namespace ranav {
+
+Lidar2D::Lidar2D(const SensorSpec& spec, RandomStream noise) : spec_(spec), noise_(noise) {
+  if (!(spec_.range > 0.0 && spec_.resolution_deg > 0.0 && spec_.fov_deg > 0.0 && spec_.fov_deg <= 360.0 &&
+        spec_.rate_hz > 0.0 && spec_.range_noise >= 0.0))
+    throw InputError("/sensor: range, fov_deg (<= 360), resolution_deg and rate_hz must be positive");
+  const long beams = std::lround(spec_.fov_deg / spec_.resolution_deg);
+  // A full circle would repeat its first beam at +180 degrees.
+  ray_count_ = static_cast<int>(std::max(1L, beams + (spec_.fov_deg < 360.0 ? 1 : 0)));
+}
+
+double Lidar2D::ray_angle(int i) const {
+  return deg2rad(-0.5 * spec_.fov_deg + static_cast<double>(i) * spec_.resolution_deg);
+}
+
+Scan Lidar2D::scan(const World& world, double t) {
+  Scan s;
+  s.t = t;
+  s.origin = world.robot_position();
+  s.range_max = spec_.range;
+  s.rays.resize(static_cast<size_t>(ray_count_));
+  for (int i = 0; i < ray_count_; ++i) {
+    ScanRay& ray = s.rays[static_cast<size_t>(i)];
+    ray.angle = ray_angle(i);
+    const Vec2 dir = unit(ray.angle);
+    const RayHit hit = world.ray_cast(s.origin, s.origin + spec_.range * dir);
+    // One draw per beam whether it hits or not, so the noise of a beam does
+    // not depend on what the other beams saw.
+    const double noise = spec_.range_noise > 0.0 ? noise_.normal(0.0, spec_.range_noise) : 0.0;
+    if (hit.hit) {
+      ray.hit = true;
+      ray.range = std::clamp(hit.range + noise, 0.0, spec_.range);
+      ray.object_id = hit.obstacle;
+      ray.cls = world.obstacle(hit.obstacle).cls;
+    } else {
+      ray.range = spec_.range;
+    }
+    ray.point = s.origin + ray.range * dir;
+  }
+  return s;
+}
+
+}  // namespace ranav

@@ -1,0 +1,36 @@
+// A 2-D scanning LiDAR on the robot: one Box2D ray cast per beam from the
+// robot's centre, with real occlusion (a beam stops at the first obstacle),
+// Gaussian range noise and the hit obstacle's ground-truth id and class on
+// each beam (as in the paper's simulation).
+#pragma once
+#include "common/rng.hpp"
+#include "scenario/scenario.hpp"
+#include "sensing/scan.hpp"
+
+namespace ranav {
+
+class World;
+
+class Lidar2D {
+ public:
+  /// `noise` is the trial's "sensor" stream: RandomStream(seed, scenario, trial, "sensor").
+  Lidar2D(const SensorSpec& spec, RandomStream noise);
+
+  /// Number of beams: round(fov / resolution), one more when fov < 360 degrees.
+  int ray_count() const { return ray_count_; }
+  /// Seconds between scans (1 / rate).
+  double period() const { return 1.0 / spec_.rate_hz; }
+  /// World-frame direction of beam i: -fov/2 + i * resolution.
+  double ray_angle(int i) const;
+
+  /// Takes a scan of `world` from the robot's current position at time `t`.
+  /// Beams come in ascending angle order.
+  Scan scan(const World& world, double t);
+
+ private:
+  SensorSpec spec_;
+  RandomStream noise_;
+  int ray_count_ = 0;
+};
+
+}  // namespace ranav
