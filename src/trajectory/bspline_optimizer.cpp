@@ -1,6 +1,7 @@
 #include "trajectory/bspline_optimizer.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace ranav {
 
@@ -59,6 +60,7 @@ LbfgsSettings BsplineOptimizerParams::lbfgs() const {
 
 CostBreakdown evaluate_cost(const ControlPoints& q, const CostTerms& terms,
                             const BsplineOptimizerParams& p, ControlPoints* grad) {
+  if (!(terms.ts > 0.0)) throw std::invalid_argument("CostTerms: ts must be positive");
   CostBreakdown c;
   ControlPoints g = ControlPoints::Zero(2, q.cols());
   // Each term adds its gradient into `g`, which is scaled by the term's weight

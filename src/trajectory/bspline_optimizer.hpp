@@ -52,7 +52,7 @@ struct BsplineOptimizerParams {
 /// belongs to the caller and must outlive the call; a restart hook may change
 /// it before returning true (EGO's rebound adds anchor pairs).
 struct CostTerms {
-  double ts = 0.1;
+  double ts = 0.0;  // the spline's knot interval: must be set (> 0)
   double start_time = 0.0;
   bool smoothness = true;
   bool feasibility = true;
@@ -72,6 +72,8 @@ struct CostBreakdown {
 };
 
 /// The weighted sum (eq. 14); adds its gradient to `grad` when non-null.
+/// Throws std::invalid_argument when terms.ts is not positive or a term's
+/// data does not match the number of control points.
 CostBreakdown evaluate_cost(const ControlPoints& q, const CostTerms& terms,
                             const BsplineOptimizerParams& p, ControlPoints* grad);
 

@@ -148,9 +148,20 @@ TEST_CASE("a solve is bit-identical when repeated", "[optimizer]") {
   CHECK((a.array() == b.array()).all());
 }
 
+TEST_CASE("a problem without a knot interval is refused", "[optimizer]") {
+  ControlPoints q = straight_line(10);
+  CostTerms terms;  // ts left unset
+  CHECK_THROWS_AS(optimize(q, terms, BsplineOptimizerParams{}), std::invalid_argument);
+  terms.ts = 0.24;
+  AnchorPairs wrong(3);
+  terms.collision = &wrong;
+  CHECK_THROWS_AS(optimize(q, terms, BsplineOptimizerParams{}), std::invalid_argument);
+}
+
 TEST_CASE("too few control points: nothing to optimise", "[optimizer]") {
   ControlPoints q = straight_line(6);
   CostTerms terms;
+  terms.ts = 0.24;
   const OptimizeResult r = optimize(q, terms, BsplineOptimizerParams{});
   CHECK(r.usable);
   CHECK(r.evaluations == 0);
