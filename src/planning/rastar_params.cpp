@@ -11,6 +11,9 @@ void RAStarParams::describe(ParamTable& t) {
   t.add("epsilon", epsilon, "eps of eq. 10 guarding a zero velocity (m/s)", 1e-12, 1);
   t.add("mode", mode, "paper: risk and G in f only; integrated: edge cost len*(1+lambda R(mid))",
         {"paper", "integrated"});
+  t.add("heuristic", heuristic,
+        "h: euclidean (the paper's) or octile (tighter; both consistent, so lambda = 0 stays optimal)",
+        {"euclidean", "octile"});
   t.add("max_expansions", max_expansions, "node expansions per search before giving up", 1, 2e9);
 }
 

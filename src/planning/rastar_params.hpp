@@ -21,11 +21,14 @@ struct RAStarParams {
   double influence_radius = 5.0;  // m; a moving obstacle steers G (eq. 11) within this distance of p_next (~ d_safe)
   double epsilon = 1e-6;          // m/s; the eps of eq. 10 guarding |v| = 0
   std::string mode = "paper";     // paper | integrated
+  std::string heuristic = "euclidean";  // euclidean (the paper's) | octile (tighter, also consistent on this graph)
   int max_expansions = 5'000'000; // node expansions per search before giving up (never a time limit)
 
   void describe(ParamTable& t);
   /// The mode as an enum.
   RAStarMode mode_enum() const { return mode == "integrated" ? RAStarMode::Integrated : RAStarMode::Paper; }
+  /// True for the octile heuristic.
+  bool octile() const { return heuristic == "octile"; }
 };
 
 }  // namespace ranav

@@ -97,13 +97,21 @@ RAStarResult RiskInformedAStar::search(const Grid2D<uint8_t>& occ, const RiskGri
   const Vec2 p_goal = occ.cell_center(goal);
   const uint32_t gen = generation_;
   auto center = [&](int x, int y) { return Vec2(origin.x() + (x + 0.5) * res, origin.y() + (y + 0.5) * res); };
+  const bool octile = params_.octile();
+  const double diag_extra = diag - res;
+  // The heuristic h of eq. 9: the Euclidean distance (paper) or the octile distance.
+  auto heuristic = [&](int x, int y, const Vec2& p) {
+    if (!octile) return (p_goal - p).norm();
+    const int dx = std::abs(x - goal.x), dy = std::abs(y - goal.y);
+    return res * std::max(dx, dy) + diag_extra * std::min(dx, dy);
+  };
 
   const uint32_t s_idx = static_cast<uint32_t>(occ.index(start));
   const uint32_t goal_idx = static_cast<uint32_t>(occ.index(goal));
   {
     Node& s = nodes_[s_idx];
     s.g = 0.0;
-    s.f = (p_goal - occ.cell_center(start)).norm();
+    s.f = heuristic(start.x, start.y, occ.cell_center(start));
     s.parent = -1;
     s.stamp = gen;
     s.closed = 0;
@@ -164,7 +172,7 @@ RAStarResult RiskInformedAStar::search(const Grid2D<uint8_t>& occ, const RiskGri
       if (seen && !(g_new < nxt.g)) continue;
 
       const Vec2 p_next = center(nx, ny);
-      double f = g_new + (p_goal - p_next).norm();
+      double f = g_new + heuristic(nx, ny, p_next);
       if (mode == RAStarMode::Paper) {
         const RiskSample& rs = samples[ni];
         // Eq. 9: f = g + h + lambda R(p) + alpha G(p), G by eq. 10-12.

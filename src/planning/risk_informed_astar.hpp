@@ -3,7 +3,8 @@
 // corrections of paper-errata items 7-12.
 //
 // 8-connected grid, no corner cutting (a diagonal step needs both orthogonal
-// neighbours free), Euclidean heuristic, standard A* semantics (only a
+// neighbours free), Euclidean heuristic (octile as an option: tighter, also
+// consistent, so a search with lambda = 0 stays optimal), standard A* semantics (only a
 // strictly smaller g updates a node's parent, g and f; a closed node is never
 // reopened).
 //   paper mode (default):  g = path length, f = g + h + lambda R(p) + alpha G(p);

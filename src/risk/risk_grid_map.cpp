@@ -16,6 +16,9 @@ RiskGridMap::RiskGridMap(int width, int height, double resolution, const Vec2& o
     throw InputError("risk grid: size " + std::to_string(width) + "x" + std::to_string(height) +
                      " at resolution " + std::to_string(resolution) + " is not a valid grid");
   samples_ = Grid2D<RiskSample>(width, height, resolution, origin);
+  blocks_x_ = (width + kBlock - 1) / kBlock;
+  blocks_y_ = (height + kBlock - 1) / kBlock;
+  buckets_.assign(static_cast<size_t>(blocks_x_) * blocks_y_, {});
 }
 
 RiskGridMap RiskGridMap::covering(const Vec2& lo, const Vec2& hi, RiskParams params) {
@@ -45,25 +48,63 @@ CellWindow RiskGridMap::window_of(const SourceRisk& m) const {
   return w;
 }
 
+CellWindow RiskGridMap::blocks_of(const CellWindow& w) const {
+  CellWindow b;
+  if (w.empty()) return b;
+  b.x0 = w.x0 / kBlock;
+  b.y0 = w.y0 / kBlock;
+  b.x1 = w.x1 / kBlock;
+  b.y1 = w.y1 / kBlock;
+  return b;
+}
+
+void RiskGridMap::index_insert(int id) {
+  const CellWindow b = blocks_of(slots_[id].window);
+  for (int by = b.y0; by <= b.y1; ++by)
+    for (int bx = b.x0; bx <= b.x1; ++bx) {
+      auto& list = buckets_[static_cast<size_t>(by) * blocks_x_ + bx];
+      list.insert(std::lower_bound(list.begin(), list.end(), id), id);
+    }
+}
+
+void RiskGridMap::index_erase(int id) {
+  const CellWindow b = blocks_of(slots_[id].window);
+  for (int by = b.y0; by <= b.y1; ++by)
+    for (int bx = b.x0; bx <= b.x1; ++bx) {
+      auto& list = buckets_[static_cast<size_t>(by) * blocks_x_ + bx];
+      const auto it = std::lower_bound(list.begin(), list.end(), id);
+      if (it != list.end() && *it == id) list.erase(it);
+    }
+}
+
 void RiskGridMap::recompute(const CellWindow& w) {
   if (w.empty()) return;
+  const CellWindow b = blocks_of(w);
   std::vector<const Slot*> touching;
-  for (const auto& s : slots_)
-    if (s.alive && s.window.intersects(w)) touching.push_back(&s);
-  for (int y = w.y0; y <= w.y1; ++y) {
-    for (int x = w.x0; x <= w.x1; ++x) {
-      const Vec2 p = samples_.cell_center({x, y});
-      double r = 0.0;
-      Vec2 g = Vec2::Zero();
-      for (const Slot* s : touching) {
-        if (!s->window.contains(x, y)) continue;
-        Vec2 gi;
-        r += s->model.value_and_gradient(p, &gi);  // eq. 7
-        g += gi;                                   // eq. 8
+  for (int by = b.y0; by <= b.y1; ++by) {
+    for (int bx = b.x0; bx <= b.x1; ++bx) {
+      // Every source whose window holds a cell of this block is in its bucket, in ascending id.
+      touching.clear();
+      for (const int id : buckets_[static_cast<size_t>(by) * blocks_x_ + bx])
+        touching.push_back(&slots_[id]);
+      const int x0 = std::max(w.x0, bx * kBlock), x1 = std::min(w.x1, bx * kBlock + kBlock - 1);
+      const int y0 = std::max(w.y0, by * kBlock), y1 = std::min(w.y1, by * kBlock + kBlock - 1);
+      for (int y = y0; y <= y1; ++y) {
+        for (int x = x0; x <= x1; ++x) {
+          const Vec2 p = samples_.cell_center({x, y});
+          double r = 0.0;
+          Vec2 g = Vec2::Zero();
+          for (const Slot* s : touching) {
+            if (!s->window.contains(x, y)) continue;
+            Vec2 gi;
+            r += s->model.value_and_gradient(p, &gi);  // eq. 7
+            g += gi;                                   // eq. 8
+          }
+          auto& cell = samples_(x, y);
+          cell.risk = r;
+          cell.gradient = g;
+        }
       }
-      auto& cell = samples_(x, y);
-      cell.risk = r;
-      cell.gradient = g;
     }
   }
 }
@@ -74,24 +115,56 @@ void RiskGridMap::check_id(int id, const char* what) const {
                      std::to_string(id));
 }
 
-int RiskGridMap::add_source(const RiskSource& s) {
+int RiskGridMap::push_slot(const RiskSource& s) {
   Slot slot;
   slot.alive = true;
   slot.source = s;
   slot.model = SourceRisk(s, params_);
   slot.window = window_of(slot.model);
   slots_.push_back(slot);
-  recompute(slots_.back().window);
-  return static_cast<int>(slots_.size()) - 1;
+  const int id = static_cast<int>(slots_.size()) - 1;
+  index_insert(id);
+  return id;
+}
+
+int RiskGridMap::add_source(const RiskSource& s) {
+  const int id = push_slot(s);
+  recompute(slots_[id].window);
+  return id;
+}
+
+std::vector<int> RiskGridMap::add_sources(const std::vector<RiskSource>& sources) {
+  std::vector<int> ids;
+  ids.reserve(sources.size());
+  slots_.reserve(slots_.size() + sources.size());
+  CellWindow all;  // the bounding window of the new sources' windows
+  for (const auto& s : sources) {
+    const int id = push_slot(s);
+    ids.push_back(id);
+    const CellWindow& w = slots_[id].window;
+    if (w.empty()) continue;
+    if (all.empty()) {
+      all = w;
+    } else {
+      all.x0 = std::min(all.x0, w.x0);
+      all.y0 = std::min(all.y0, w.y0);
+      all.x1 = std::max(all.x1, w.x1);
+      all.y1 = std::max(all.y1, w.y1);
+    }
+  }
+  recompute(all);
+  return ids;
 }
 
 void RiskGridMap::update_source(int id, const RiskSource& s) {
   check_id(id, "update");
   Slot& slot = slots_[id];
   const CellWindow old = slot.window;
+  index_erase(id);
   slot.source = s;
   slot.model = SourceRisk(s, params_);
   slot.window = window_of(slot.model);
+  index_insert(id);
   recompute(old);
   recompute(slot.window);
 }
@@ -99,6 +172,7 @@ void RiskGridMap::update_source(int id, const RiskSource& s) {
 void RiskGridMap::remove_source(int id) {
   check_id(id, "removal");
   Slot& slot = slots_[id];
+  index_erase(id);
   slot.alive = false;
   recompute(slot.window);
   slot.window = CellWindow();

@@ -8,6 +8,8 @@
 // recomputes only the cells of its old and new windows, each cell as the sum
 // over the sources whose windows contain it in ascending source id: the same
 // operations in the same order as a full rebuild, so the two agree bit for bit.
+// A bucket index (square blocks of kBlock cells, each listing in ascending id
+// the sources whose windows reach it) keeps a cell's candidate list short.
 #pragma once
 #include <vector>
 
@@ -47,6 +49,8 @@ class RiskGridMap {
 
   /// Adds a source and rasterises its window; returns its id (ids count up from 0).
   int add_source(const RiskSource& s);
+  /// Adds many sources and rasterises once; returns their ids in order.
+  std::vector<int> add_sources(const std::vector<RiskSource>& sources);
   /// Replaces source `id` (e.g. it moved) and re-rasterises its old and new windows.
   void update_source(int id, const RiskSource& s);
   /// Removes source `id` and re-rasterises its window.
@@ -87,13 +91,20 @@ class RiskGridMap {
     SourceRisk model;
     CellWindow window;
   };
+  static constexpr int kBlock = 16;  // cells per side of a bucket block
   CellWindow window_of(const SourceRisk& m) const;
+  CellWindow blocks_of(const CellWindow& w) const;
+  void index_insert(int id);
+  void index_erase(int id);
+  int push_slot(const RiskSource& s);
   void recompute(const CellWindow& w);
   void check_id(int id, const char* what) const;
 
   RiskParams params_;
   Grid2D<RiskSample> samples_;
   std::vector<Slot> slots_;
+  int blocks_x_ = 0, blocks_y_ = 0;
+  std::vector<std::vector<int>> buckets_;  // per block, ascending source ids
 };
 
 }  // namespace ranav

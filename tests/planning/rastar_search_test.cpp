@@ -41,9 +41,11 @@ double min_distance(const std::vector<Vec2>& path, const Vec2& p) {
 }  // namespace
 
 TEST_CASE("R-A* with lambda = alpha = 0 returns an optimal octile path on random grids", "[rastar]") {
+  const char* heuristic = GENERATE("euclidean", "octile");
   RAStarParams params;
   params.lambda = 0.0;
   params.alpha = 0.0;
+  params.heuristic = heuristic;
   RiskInformedAStar search(params);
   int found = 0, none = 0;
   for (int trial = 0; trial < 200; ++trial) {
@@ -85,8 +87,10 @@ TEST_CASE("R-A* with lambda = alpha = 0 returns an optimal octile path on random
 }
 
 TEST_CASE("R-A* integrated mode minimises the integrated path cost", "[rastar]") {
+  const char* heuristic = GENERATE("euclidean", "octile");
   RAStarParams params;
   params.mode = "integrated";
+  params.heuristic = heuristic;
   params.lambda = 3.0;
   RiskInformedAStar search(params);
   int found = 0;
@@ -154,6 +158,32 @@ TEST_CASE("R-A* keeps away from a high-risk obstacle beside the straight line", 
     CHECK(b.length >= a.length);
     CHECK(b.length < 1.3 * a.length);
   }
+}
+
+TEST_CASE("R-A* keeps away from a moving obstacle through its risk and through G", "[rastar]") {
+  // A person 2 cells below the straight line, walking towards it (+y).
+  Grid2D<uint8_t> occ(40, 30, 1.0);
+  RiskGridMap risk(40, 30, 1.0, Vec2::Zero());
+  RiskSource s;
+  s.position = Vec2(20.5, 13.5);
+  s.half_extent = Vec2(0.5, 0.5);
+  s.velocity = Vec2(0.0, 1.0);
+  s.cls = SemanticClass::Person;
+  s.type = ObstacleType::II_Moving;
+  risk.add_source(s);
+  const std::vector<DynamicObstacleState> dyn{{s.position, s.velocity}};
+  const auto run = [&](double lambda, double alpha) {
+    RAStarParams p;
+    p.lambda = lambda;
+    p.alpha = alpha;
+    const RAStarResult r = RiskInformedAStar(p).search(occ, risk, dyn, {2, 15}, {38, 15});
+    REQUIRE(r.status == RAStarResult::Status::Found);
+    return min_distance(r.points, s.position);
+  };
+  const double plain = run(0.0, 0.0);
+  CHECK(plain == Approx(2.0));
+  CHECK(run(4.0, 0.0) > plain + 1.0);   // the risk value alone
+  CHECK(run(0.0, 10.0) > plain + 1.0);  // the gradient guidance alone (eq. 11)
 }
 
 TEST_CASE("R-A* honours the expansion cap", "[rastar]") {

@@ -65,6 +65,14 @@ TEST_CASE("risk grid: incremental updates equal a full rebuild bit for bit", "[r
     if (!inc.alive(id)) fresh.remove_source(nid);
   }
   CHECK(bit_identical(inc, fresh));
+  // And all at once through add_sources (then removing the dead ids).
+  RiskGridMap bulk(200, 150, 0.1, Vec2::Zero(), params);
+  std::vector<RiskSource> all;
+  for (int id = 0; id < inc.id_count(); ++id) all.push_back(inc.alive(id) ? inc.source(id) : RiskSource());
+  bulk.add_sources(all);
+  for (int id = 0; id < inc.id_count(); ++id)
+    if (!inc.alive(id)) bulk.remove_source(id);
+  CHECK(bit_identical(inc, bulk));
 }
 
 TEST_CASE("risk grid: cells hold the exact field within the cutoff", "[risk]") {
