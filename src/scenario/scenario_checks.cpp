@@ -1,6 +1,8 @@
 #include "scenario/scenario_checks.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -31,6 +33,19 @@ void check_inside(const Scenario& s, const Vec2& p, const std::string& ptr,
       p.y() < s.bounds_min.y() + r || p.y() > s.bounds_max.y() - r)
     out.push_back({ptr, point_text(p) + " is not inside the bounds " + point_text(s.bounds_min) +
                             " to " + point_text(s.bounds_max) + " by the robot radius " + num(r)});
+}
+
+/// The robot at `p` must not start inside an obstacle (nor end inside a
+/// stationary one): such a trial would be decided before it starts.
+void check_clear(const Scenario& s, const Vec2& p, const std::string& ptr, bool stationary_only,
+                 std::vector<SchemaError>& out) {
+  for (const auto& o : s.obstacles) {
+    if (stationary_only && o.behaviour.kind != Behaviour::Kind::Stationary) continue;
+    if (o.shape.kind == Shape::Kind::Polygon && !convexity_problem(o.shape.vertices).empty()) continue;
+    if (distance_to_footprint(o.shape, p) < s.robot.radius)
+      out.push_back({ptr, "the robot (radius " + num(s.robot.radius) + ") at " + point_text(p) +
+                              " overlaps obstacle '" + o.id + "'"});
+  }
 }
 
 void check_randomization(const Scenario& s, size_t i, std::vector<SchemaError>& out,
@@ -89,6 +104,33 @@ void check_randomization(const Scenario& s, size_t i, std::vector<SchemaError>& 
 
 }  // namespace
 
+double distance_to_footprint(const Shape& shape, const Vec2& p) {
+  switch (shape.kind) {
+    case Shape::Kind::Circle: return std::max(0.0, (p - shape.center).norm() - shape.radius);
+    case Shape::Kind::Box: {
+      const Vec2 d = p - shape.center;
+      const double c = std::cos(shape.yaw), s = std::sin(shape.yaw);
+      const Vec2 local(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
+      const Vec2 outside = (local.cwiseAbs() - shape.half_extent).cwiseMax(0.0);
+      return outside.norm();
+    }
+    case Shape::Kind::Polygon: {
+      const auto& v = shape.vertices;
+      const double orient = signed_area(v) >= 0 ? 1.0 : -1.0;
+      bool inside = true;
+      double best = std::numeric_limits<double>::infinity();
+      for (size_t i = 0; i < v.size(); ++i) {
+        const Vec2 a = v[i], b = v[(i + 1) % v.size()];
+        if (orient * cross2(b - a, p - a) < 0) inside = false;
+        const double t = std::clamp((p - a).dot(b - a) / std::max((b - a).squaredNorm(), 1e-300), 0.0, 1.0);
+        best = std::min(best, (a + t * (b - a) - p).norm());
+      }
+      return inside ? 0.0 : best;
+    }
+  }
+  return 0.0;
+}
+
 double signed_area(const std::vector<Vec2>& v) {
   double a = 0.0;
   for (size_t i = 0; i < v.size(); ++i) a += cross2(v[i], v[(i + 1) % v.size()]);
@@ -132,6 +174,8 @@ std::vector<SchemaError> check_scenario_semantics(const Scenario& s) {
     check_inside(s, s.robot.start, "/robot/start", out);
     check_inside(s, s.robot.goal, "/robot/goal", out);
   }
+  check_clear(s, s.robot.start, "/robot/start", false, out);
+  check_clear(s, s.robot.goal, "/robot/goal", true, out);
   if (s.sensor.resolution_deg > s.sensor.fov_deg)
     out.push_back({"/sensor/resolution_deg", "is larger than fov_deg " + num(s.sensor.fov_deg)});
 

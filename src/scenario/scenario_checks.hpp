@@ -13,6 +13,9 @@ namespace ranav {
 /// file order), each with the JSON pointer of the offending value.
 std::vector<SchemaError> check_scenario_semantics(const Scenario& s);
 
+/// Distance from `p` to the footprint of `shape` (0 inside it).
+double distance_to_footprint(const Shape& shape, const Vec2& p);
+
 /// Signed area of a polygon (> 0 when counter-clockwise).
 double signed_area(const std::vector<Vec2>& vertices);
 

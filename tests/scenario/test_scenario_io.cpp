@@ -3,10 +3,14 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
 #include <set>
 
 #include "common/error.hpp"
 #include "scenario/json_text.hpp"
+#include "scenario/scenario_checks.hpp"
 #include "scenario/scenario_io.hpp"
 
 using namespace ranav;
@@ -140,6 +144,7 @@ TEST_CASE("bad input is rejected with the right place", "[scenario]") {
       {"randomize_uniform_reversed.json", {}, "/randomize/0/uniform: low 2 is above high 1"},
       {"start_outside_bounds.json", {}, "/robot/start: [-6, 0] is not inside the bounds"},
       {"bounds_inverted.json", {}, "/bounds: min [5, -5] must be below max [-5, 5]"},
+      {"goal_inside_obstacle.json", {}, "/robot/goal: the robot (radius 0.2) at [20, 0] overlaps obstacle 'house'"},
       {"unknown_key.json", {"robot.v_maxx=3"}, "--set robot.v_maxx=3: /robot/v_maxx: unknown key (did you mean 'v_max'?)"},
   };
   for (const auto& c : cases) {
@@ -262,4 +267,43 @@ TEST_CASE("huge and pathological text is refused without parsing it", "[scenario
   CHECK(find_invalid_utf8("ab\xED\xA0\x80") == 2);
   CHECK(find_invalid_utf8("caf\xC3\xA9 \xF0\x9F\x9A\x81") == std::string::npos);
   CHECK(line_col("ab\ncd\xC3\xA9x", 7) == "2:4");  // the x, after a 2-byte é
+}
+
+TEST_CASE("the annotated example of FORMAT.md is a valid scenario", "[scenario]") {
+  std::ifstream in(kSource + "/scenarios/FORMAT.md");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string md = ss.str();
+  const size_t begin = md.find("```jsonc\n");
+  REQUIRE(begin != std::string::npos);
+  const size_t end = md.find("```", begin + 9);
+  // Strip the reading notes: whitespace, "//", to the end of the line.
+  const std::string example =
+      std::regex_replace(md.substr(begin + 9, end - begin - 9), std::regex("[ \t]+//[^\n]*"), "");
+  CHECK(joined(validate_scenario_text(example, "FORMAT.md")) == "");
+}
+
+TEST_CASE("distance to a footprint: rotated box, polygon of either winding, circle", "[scenario]") {
+  Shape box;
+  box.kind = Shape::Kind::Box;
+  box.center = Vec2(1, 1);
+  box.half_extent = Vec2(2, 0.5);
+  box.yaw = kPi / 2;  // now 1 wide in x, 4 long in y
+  CHECK(distance_to_footprint(box, Vec2(1, 2.9)) == 0.0);
+  CHECK(distance_to_footprint(box, Vec2(2.5, 1)) == Approx(1.0));
+  CHECK(distance_to_footprint(box, Vec2(1, 4)) == Approx(1.0));
+  Shape poly;
+  poly.kind = Shape::Kind::Polygon;
+  poly.vertices = {Vec2(0, 0), Vec2(0, 2), Vec2(2, 2), Vec2(2, 0)};  // clockwise
+  CHECK(distance_to_footprint(poly, Vec2(1, 1)) == 0.0);
+  CHECK(distance_to_footprint(poly, Vec2(3, 3)) == Approx(std::sqrt(2.0)));
+  std::reverse(poly.vertices.begin(), poly.vertices.end());
+  CHECK(distance_to_footprint(poly, Vec2(1, -0.5)) == Approx(0.5));
+  Shape c;
+  c.center = Vec2(0, 0);
+  c.radius = 1;
+  CHECK(distance_to_footprint(c, Vec2(3, 0)) == Approx(2.0));
+  CHECK(convexity_problem({Vec2(0, 0), Vec2(2, 0), Vec2(0, 2), Vec2(2, 2)}) != "");  // a bow tie
+  CHECK(convexity_problem({Vec2(0, 0), Vec2(1, 0), Vec2(2, 0), Vec2(1, 1)}) != "");  // collinear
+  CHECK(convexity_problem({Vec2(0, 0), Vec2(1, 0), Vec2(1, 1)}) == "");
 }
