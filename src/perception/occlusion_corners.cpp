@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "perception/scan_clustering.hpp"
+
 namespace ranav {
 
 void OcclusionParams::describe(ParamTable& t) {
@@ -25,10 +27,7 @@ std::vector<OcclusionCorner> detect_occlusion_corners(const Scan& scan, const Oc
   std::vector<OcclusionCorner> out;
   const int n = static_cast<int>(scan.rays.size());
   if (!p.enabled || n < 2) return out;
-  const double spacing = std::abs(scan.rays[1].angle - scan.rays[0].angle);
-  const double wrap = std::remainder(scan.rays[0].angle - scan.rays[n - 1].angle, 2.0 * kPi);
-  const bool full_circle = std::abs(std::abs(wrap) - spacing) < 0.5 * spacing;
-  const int pairs = full_circle ? n : n - 1;
+  const int pairs = is_full_circle_scan(scan) ? n : n - 1;
   for (int i = 0; i < pairs; ++i) {
     const ScanRay& a = scan.rays[i];
     const ScanRay& b = scan.rays[(i + 1) % n];

@@ -62,6 +62,56 @@ int majority_truth_id(const Scan& scan, const std::vector<int>& rays) {
   return best;
 }
 
+/// Fixed-radius fit: minimises sum (|p_i - c| - r)^2 by Gauss-Newton from
+/// `start`. An arc fits a circle on either side; the object's centre is
+/// behind the points, and a fit that wanders off by more than a radius is a
+/// degenerate arc: both fall back to the start.
+Vec2 fixed_radius_fit(const Scan& scan, const std::vector<int>& rays, double radius, const Vec2& start,
+                      int iterations) {
+  if (rays.size() < 3) return start;
+  double mean_range = 0.0;
+  for (int i : rays) mean_range += (scan.rays[i].point - scan.origin).norm();
+  mean_range /= static_cast<double>(rays.size());
+  Vec2 center = start;
+  for (int it = 0; it < iterations; ++it) {
+    Eigen::Matrix2d jtj = Eigen::Matrix2d::Zero();
+    Vec2 jtr = Vec2::Zero();
+    for (int i : rays) {
+      const Vec2 d = scan.rays[i].point - center;
+      const double n = d.norm();
+      if (n < 1e-9) continue;
+      const Vec2 j = -d / n;  // d(|p - c|)/dc
+      jtj += j * j.transpose();
+      jtr += j * (n - radius);
+    }
+    if (std::abs(jtj.determinant()) < 1e-12) break;
+    const Vec2 step = -(jtj.inverse() * jtr);
+    center += step;
+    if (step.norm() < 1e-6) break;
+  }
+  const bool behind = (center - scan.origin).norm() > mean_range;
+  if (!behind || (center - start).norm() > radius || !std::isfinite(center.x()) ||
+      !std::isfinite(center.y()))
+    return start;
+  return center;
+}
+
+/// The start of a circle fit: one radius behind the nearest point, along
+/// the mean bearing (the nearest point of a circle is one radius in front
+/// of its centre).
+Vec2 circle_start(const Scan& scan, const std::vector<int>& rays, double radius) {
+  Vec2 bearing = Vec2::Zero();
+  double nearest = std::numeric_limits<double>::infinity();
+  for (int i : rays) {
+    const Vec2 d = scan.rays[i].point - scan.origin;
+    const double r = d.norm();
+    if (r > 0) bearing += d / r;
+    nearest = std::min(nearest, r);
+  }
+  bearing = bearing.norm() > 0 ? Vec2(bearing.normalized()) : Vec2(1, 0);
+  return scan.origin + bearing * (nearest + radius);
+}
+
 void fit_circle(const Scan& scan, const ClusteringParams& p, ScanCluster& c) {
   const Vec2& first = scan.rays[c.rays.front()].point;
   const Vec2& last = scan.rays[c.rays.back()].point;
@@ -71,49 +121,8 @@ void fit_circle(const Scan& scan, const ClusteringParams& p, ScanCluster& c) {
   const double chord_range = 0.5 * (scan.rays[c.rays.front()].range + scan.rays[c.rays.back()].range);
   c.radius = std::clamp(0.5 * ((last - first).norm() + chord_range * spacing), p.min_circle_radius,
                         p.max_circle_radius);
-
-  Vec2 bearing = Vec2::Zero();
-  double nearest = std::numeric_limits<double>::infinity();
-  double mean_range = 0.0;
-  for (int i : c.rays) {
-    const Vec2 d = scan.rays[i].point - scan.origin;
-    const double r = d.norm();
-    if (r > 0) bearing += d / r;
-    nearest = std::min(nearest, r);
-    mean_range += r;
-  }
-  mean_range /= static_cast<double>(c.rays.size());
-  bearing = bearing.norm() > 0 ? Vec2(bearing.normalized()) : Vec2(1, 0);
-  // The nearest point of a circle is one radius in front of its centre.
-  const Vec2 start = scan.origin + bearing * (nearest + c.radius);
-  Vec2 center = start;
-
-  // Fixed-radius fit: minimise sum (|p_i - c| - r)^2 by Gauss-Newton.
-  if (c.rays.size() >= 3) {
-    for (int it = 0; it < p.circle_fit_iterations; ++it) {
-      Eigen::Matrix2d jtj = Eigen::Matrix2d::Zero();
-      Vec2 jtr = Vec2::Zero();
-      for (int i : c.rays) {
-        const Vec2 d = scan.rays[i].point - center;
-        const double n = d.norm();
-        if (n < 1e-9) continue;
-        const Vec2 j = -d / n;  // d(|p - c|)/dc
-        jtj += j * j.transpose();
-        jtr += j * (n - c.radius);
-      }
-      if (std::abs(jtj.determinant()) < 1e-12) break;
-      const Vec2 step = -(jtj.inverse() * jtr);
-      center += step;
-      if (step.norm() < 1e-6) break;
-    }
-    // An arc fits a circle on either side; the object's centre is behind the
-    // points, and a fit far from the start is a degenerate arc.
-    const bool behind = (center - scan.origin).norm() > mean_range;
-    if (!behind || (center - start).norm() > c.radius || !std::isfinite(center.x()) ||
-        !std::isfinite(center.y()))
-      center = start;
-  }
-  c.center = center;
+  c.center = fixed_radius_fit(scan, c.rays, c.radius, circle_start(scan, c.rays, c.radius),
+                              p.circle_fit_iterations);
   c.half_extent = Vec2(c.radius, c.radius);
   c.yaw = 0.0;
   c.circle = true;
@@ -168,6 +177,21 @@ void fit_box(const Scan& scan, const ClusteringParams& p, ScanCluster& c) {
 
 }  // namespace
 
+bool is_full_circle_scan(const Scan& scan) {
+  const size_t n = scan.rays.size();
+  if (n < 2) return false;
+  const double spacing = std::abs(scan.rays[1].angle - scan.rays[0].angle);
+  const double wrap = std::remainder(scan.rays[0].angle - scan.rays[n - 1].angle, 2.0 * kPi);
+  return std::abs(std::abs(wrap) - spacing) < 0.5 * spacing;
+}
+
+void refit_circle(const Scan& scan, const ClusteringParams& params, double radius, ScanCluster& c) {
+  c.radius = radius;
+  c.center = fixed_radius_fit(scan, c.rays, radius, circle_start(scan, c.rays, radius),
+                              params.circle_fit_iterations);
+  c.half_extent = Vec2(radius, radius);
+}
+
 std::vector<ScanCluster> cluster_scan(const Scan& scan, const ClusteringParams& p) {
   const int n = static_cast<int>(scan.rays.size());
   std::vector<int> hits;
@@ -193,17 +217,24 @@ std::vector<ScanCluster> cluster_scan(const Scan& scan, const ClusteringParams& 
       groups.push_back({hits[k]});
   }
   // A full-circle scan: the last ray neighbours the first.
-  if (groups.size() > 1 && n >= 2) {
-    const double spacing = std::abs(scan.rays[1].angle - scan.rays[0].angle);
-    const double wrap = std::remainder(scan.rays[0].angle - scan.rays[n - 1].angle, 2.0 * kPi);
-    const bool full_circle = std::abs(std::abs(wrap) - spacing) < 0.5 * spacing;
-    if (full_circle && joined(groups.back().back(), groups.front().front())) {
-      std::vector<int> merged = groups.back();
-      merged.insert(merged.end(), groups.front().begin(), groups.front().end());
-      groups.front() = std::move(merged);
-      groups.pop_back();
-    }
+  const bool full = is_full_circle_scan(scan);
+  if (groups.size() > 1 && full && joined(groups.back().back(), groups.front().front())) {
+    std::vector<int> merged = groups.back();
+    merged.insert(merged.end(), groups.front().begin(), groups.front().end());
+    groups.front() = std::move(merged);
+    groups.pop_back();
   }
+
+  // An end is hidden when its outer neighbour ray hits something nearer.
+  auto end_hidden = [&](int end, int step) {
+    int j = end + step;
+    if (full)
+      j = (j + n) % n;
+    else if (j < 0 || j >= n)
+      return true;  // the edge of the field of view
+    const ScanRay& r = scan.rays[j];
+    return r.hit && r.range < scan.rays[end].range - p.gap_m;
+  };
 
   // ---- split each group where the label changes for long enough
   std::vector<ScanCluster> clusters;
@@ -238,6 +269,7 @@ std::vector<ScanCluster> cluster_scan(const Scan& scan, const ClusteringParams& 
       c.rays = std::move(part);
       c.cls = majority_class(scan, c.rays);
       c.truth_id = majority_truth_id(scan, c.rays);
+      c.partially_occluded = end_hidden(c.rays.front(), -1) || end_hidden(c.rays.back(), +1);
       if (is_circle_class(c.cls))
         fit_circle(scan, p, c);
       else

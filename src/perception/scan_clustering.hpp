@@ -45,12 +45,22 @@ struct ScanCluster {
   double radius = 0.0;
   Vec2 half_extent = Vec2::Zero();
   double yaw = 0.0;
+  /// Something nearer hides one of its ends (or it touches the edge of a
+  /// limited field of view): its extent is only a lower bound.
+  bool partially_occluded = false;
 };
 
 /// True for building, wall and tree (the paper's Type I classes).
 bool is_static_class(SemanticClass c);
 /// True for the classes modelled as circles (person, tree, unknown).
 bool is_circle_class(SemanticClass c);
+
+/// True when the scan covers the full circle (its last ray neighbours its first).
+bool is_full_circle_scan(const Scan& scan);
+
+/// Re-places circle cluster `c` with a known radius (e.g. its track's): the
+/// fixed-radius least-squares fit through its points.
+void refit_circle(const Scan& scan, const ClusteringParams& params, double radius, ScanCluster& c);
 
 /// Clusters the hits of `scan` into objects, in ray order of their first ray.
 std::vector<ScanCluster> cluster_scan(const Scan& scan, const ClusteringParams& params);

@@ -25,7 +25,8 @@ Vec2 ScanTracker::track_position(const Track& tr) const {
   return tr.static_kind ? tr.position : tr.kf.position();
 }
 
-void ScanTracker::absorb(Track& tr, const ScanCluster& c, const Vec2& origin, double t, bool first) {
+void ScanTracker::absorb(Track& tr, const ScanCluster& c, const Scan& scan, bool first) {
+  const double t = scan.t;
   ++tr.votes[static_cast<int>(c.cls)];
   // Majority over the track's life; a tie keeps the current class.
   int best = static_cast<int>(tr.cls);
@@ -38,17 +39,20 @@ void ScanTracker::absorb(Track& tr, const ScanCluster& c, const Vec2& origin, do
     tr.half_extent = c.half_extent;
     tr.yaw = c.yaw;
   } else {
-    const double w = first ? 1.0 : params_.extent_smoothing;
+    // A partly hidden cluster shows only part of the object: its extent is
+    // not a measurement of the object's size.
+    const double w = first ? 1.0 : c.partially_occluded ? 0.0 : params_.extent_smoothing;
     tr.radius = (1.0 - w) * tr.radius + w * c.radius;
     tr.half_extent = (1.0 - w) * tr.half_extent + w * c.half_extent;
     tr.yaw = c.yaw;
-    // A circle's centre sits one radius behind its near side: re-place it
-    // with the track's smoothed radius, so that the ray-count quantisation
-    // of a single scan's radius does not show up as motion.
+    // A circle's centre is fitted with the track's smoothed radius, so that
+    // the ray-count quantisation of one scan's radius and partial occlusion
+    // do not show up as motion.
     Vec2 z = c.center;
-    if (c.circle) {
-      const Vec2 back = c.center - origin;
-      if (back.norm() > 0) z += back.normalized() * (tr.radius - c.radius);
+    if (c.circle && !first) {
+      ScanCluster refit = c;
+      refit_circle(scan, params_.clustering, tr.radius, refit);
+      z = refit.center;
     }
     if (first)
       tr.kf.init(z, params_.kalman);
@@ -97,7 +101,7 @@ void ScanTracker::update(const Scan& input) {
   for (const auto& [d, i, j] : pairs) {
     if (track_used[i] || cluster_used[j]) continue;
     track_used[i] = cluster_used[j] = 1;
-    absorb(tracks_[i], clusters_[j], scan->origin, t, false);
+    absorb(tracks_[i], clusters_[j], *scan, false);
   }
   // ---- new tracks from unassociated clusters, in ray order
   for (int j = 0; j < static_cast<int>(clusters_.size()); ++j) {
@@ -107,7 +111,7 @@ void ScanTracker::update(const Scan& input) {
     tr.static_kind = is_static_class(clusters_[j].cls);
     tr.cls = clusters_[j].cls;
     tr.first_seen = t;
-    absorb(tr, clusters_[j], scan->origin, t, true);
+    absorb(tr, clusters_[j], *scan, true);
     tracks_.push_back(tr);
   }
   // ---- forget

@@ -72,7 +72,7 @@ class ScanTracker : public Perception {
     int truth_id = -1;
   };
   Vec2 track_position(const Track& tr) const;
-  void absorb(Track& tr, const ScanCluster& c, const Vec2& origin, double t, bool first);
+  void absorb(Track& tr, const ScanCluster& c, const Scan& scan, bool first);
   void publish();
 
   ScanTrackerParams params_;
