@@ -4,22 +4,47 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "common/params.hpp"
+#include "control/tracking_controller.hpp"
 #include "metrics/trial_record.hpp"
 #include "scenario/scenario.hpp"
+#include "world/world.hpp"
 
 namespace ranav {
+
+class TrialObserver;
+
+/// Fixed rules of the loop (the same for every planner).
+struct TrialLoopParams {
+  /// A sudden-start obstacle hit before it walked, or less than this long
+  /// after it began to walk, counts as standing (collided_was_standing).
+  double standing_window_s = 1.0;
+  /// The trial is a failure when the planner has produced no trajectory by then.
+  double no_trajectory_timeout_s = 3.0;
+  /// Steps allowed beyond timeout_s / step_s before the loop gives up.
+  int step_cap_margin = 100;
+  TrackingControllerParams controller;
+  WorldParams world;
+  void describe(ParamTable& t);
+};
 
 /// Settings of the loop itself (not of the world or the planner).
 struct TrialOptions {
   uint64_t master_seed = 1;
   std::string trace_dir;  // when not empty, per-frame records are written there
+  TrialLoopParams loop;
 };
 
 /// Draws trial `trial_index` of `scenario` (its randomize block applied),
 /// flies `planner_name` through it and returns the record. Deterministic:
 /// the same inputs give a bit-identical trajectory_hash. Never throws for a
-/// planner's fault: exceptions and NaNs become an `error` outcome.
+/// planner's fault: exceptions and NaNs become an `error` outcome. Throws
+/// InputError for an unknown planner, bad planner parameters or a bad scenario.
 TrialRecord run_trial(const Scenario& scenario, const std::string& planner_name, int trial_index,
                       const TrialOptions& options);
+
+/// The same, with `observer` (may be null) watching every step.
+TrialRecord run_trial(const Scenario& scenario, const std::string& planner_name, int trial_index,
+                      const TrialOptions& options, TrialObserver* observer);
 
 }  // namespace ranav

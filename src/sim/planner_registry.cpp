@@ -1,0 +1,48 @@
+#include "sim/planner_registry.hpp"
+
+#include <algorithm>
+
+#include "baselines/ego/ego_planner.hpp"
+#include "baselines/straight/straight.hpp"
+#include "common/error.hpp"
+#include "planning/ranav_planner.hpp"
+
+namespace ranav {
+
+namespace {
+
+std::vector<PlannerInfo> make_registry() {
+  // One line per planner.
+  std::vector<PlannerInfo> r = {
+      straight_planner_info(),
+      ego_planner_info(),
+      ranav_planner_info(),
+      ranav_rastar_planner_info(),
+  };
+  std::sort(r.begin(), r.end(), [](const PlannerInfo& a, const PlannerInfo& b) { return a.name < b.name; });
+  return r;
+}
+
+}  // namespace
+
+const std::vector<PlannerInfo>& planner_registry() {
+  static const std::vector<PlannerInfo> registry = make_registry();
+  return registry;
+}
+
+const PlannerInfo& find_planner(const std::string& name) {
+  const auto& r = planner_registry();
+  for (const PlannerInfo& p : r)
+    if (p.name == name) return p;
+  std::vector<std::string> names;
+  std::string list;
+  for (const PlannerInfo& p : r) {
+    names.push_back(p.name);
+    list += (list.empty() ? "" : ", ") + p.name;
+  }
+  const std::string hint = did_you_mean(name, names);
+  throw InputError("unknown planner '" + name + "'" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
+                   "; known planners: " + list);
+}
+
+}  // namespace ranav

@@ -1,0 +1,285 @@
+#include "sim/trial.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <numeric>
+#include <optional>
+
+#include "common/error.hpp"
+#include "common/rng.hpp"
+#include "control/point_mass.hpp"
+#include "scenario/randomize.hpp"
+#include "sensing/lidar2d.hpp"
+#include "sim/planner_registry.hpp"
+#include "sim/thread_cpu_clock.hpp"
+#include "sim/trajectory_hash.hpp"
+#include "sim/trial_observer.hpp"
+
+namespace ranav {
+
+void TrialLoopParams::describe(ParamTable& t) {
+  t.add("standing_window_s", standing_window_s,
+        "a sudden-start obstacle hit less than this after it began walking counts as standing (s)", 0, 1e3);
+  t.add("no_trajectory_timeout_s", no_trajectory_timeout_s,
+        "failure when the planner has produced no trajectory by this time (s)", 0, 1e6);
+  t.add("step_cap_margin", step_cap_margin, "steps allowed beyond timeout_s / step_s", 1, 1e6);
+  t.add("controller_kp", controller.kp, "position gain of the tracking controller (1/s^2)", 0, 1e4);
+  t.add("controller_kd", controller.kd, "velocity gain of the tracking controller (1/s)", 0, 1e3);
+  t.add("velocity_iterations", world.velocity_iterations, "Box2D velocity iterations per step", 1, 100);
+  t.add("position_iterations", world.position_iterations, "Box2D position iterations per step", 1, 100);
+}
+
+namespace {
+
+/// A rate-driven event (scan, planning call) is due at the first step whose
+/// time reaches n / rate; this tolerance (in steps) absorbs rounding of n * dt.
+constexpr double kScheduleTolerance = 1e-6;
+
+bool finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
+
+/// Calls at a fixed rate of simulated time, on the step grid.
+class Schedule {
+ public:
+  Schedule(double rate_hz, double dt) : period_(1.0 / rate_hz), dt_(dt) {}
+  /// True (once) when the event is due at time t.
+  bool due(double t) {
+    if (t + kScheduleTolerance * dt_ < static_cast<double>(count_) * period_) return false;
+    ++count_;
+    return true;
+  }
+
+ private:
+  double period_, dt_;
+  long count_ = 0;
+};
+
+/// The mutable state of one trial in flight.
+class TrialRun {
+ public:
+  TrialRun(const Scenario& drawn, const std::string& planner_name, int trial, const TrialOptions& opt,
+           std::unique_ptr<Planner> planner, TrialObserver* observer, TrialRecord& rec)
+      : s_(drawn),
+        name_(planner_name),
+        opt_(opt),
+        world_(drawn, opt.loop.world),
+        lidar_(drawn.sensor, RandomStream(opt.master_seed, drawn.name, static_cast<uint64_t>(trial), "sensor")),
+        planner_(std::move(planner)),
+        controller_(opt.loop.controller),
+        observer_(observer),
+        rec_(rec) {
+    limits_.radius = drawn.robot.radius;
+    limits_.v_max = drawn.robot.v_max;
+    limits_.a_max = drawn.robot.a_max;
+    planner_->set_random_stream(
+        RandomStream(opt.master_seed, drawn.name, static_cast<uint64_t>(trial), "planner:" + planner_name));
+  }
+
+  void fly();
+  /// Fills the fields that summarise the flown part (also after an error).
+  void summarise();
+
+ private:
+  RobotState state() const;
+  bool end(Outcome o, std::string message = {});
+  void plan(const RobotState& st);
+  Vec2 command(const RobotState& st);
+
+  const Scenario& s_;
+  std::string name_;
+  const TrialOptions& opt_;
+  World world_;
+  Lidar2D lidar_;
+  std::unique_ptr<Planner> planner_;
+  TrackingController controller_;
+  TrialObserver* observer_;
+  TrialRecord& rec_;
+  RobotLimits limits_;
+  std::optional<Scan> scan_;
+  TrajectoryPtr trajectory_;
+  Vec2 accel_ = Vec2::Zero();
+  TrajectoryHash hash_;
+  double path_length_ = 0.0;
+  double min_clearance_ = std::numeric_limits<double>::infinity();
+  std::vector<double> plan_ms_;
+  bool ended_ = false;
+};
+
+RobotState TrialRun::state() const {
+  RobotState st;
+  st.t = world_.time();
+  st.p = world_.robot_position();
+  st.v = world_.robot_velocity();
+  st.a = accel_;
+  return st;
+}
+
+bool TrialRun::end(Outcome o, std::string message) {
+  rec_.outcome = o;
+  rec_.message = std::move(message);
+  ended_ = true;
+  return true;
+}
+
+void TrialRun::plan(const RobotState& st) {
+  PlannerInput in;
+  in.t = st.t;
+  in.state = st;
+  in.goal = s_.robot.goal;
+  in.limits = limits_;
+  in.scan = scan_ ? &*scan_ : nullptr;
+  const double cpu0 = thread_cpu_seconds();
+  PlanResult r = planner_->plan(in);
+  plan_ms_.push_back((thread_cpu_seconds() - cpu0) * 1e3);
+  ++rec_.plan_calls;
+  switch (r.status) {
+    case PlanResult::Status::Ok:
+      if (r.trajectory) {
+        trajectory_ = std::move(r.trajectory);
+        ++rec_.replans;
+      }
+      break;
+    case PlanResult::Status::Keep:
+    case PlanResult::Status::Failed: break;
+    case PlanResult::Status::Infeasible:
+      end(Outcome::Failure, "planner: infeasible" + (r.message.empty() ? "" : ": " + r.message));
+      break;
+  }
+}
+
+Vec2 TrialRun::command(const RobotState& st) {
+  TrajectoryPoint ref;
+  if (trajectory_) {
+    ref = trajectory_->sample(st.t);
+  } else {
+    ref.p = st.p;  // no plan yet: brake and hold
+  }
+  if (!finite(ref.p) || !finite(ref.v) || !finite(ref.a)) {
+    end(Outcome::Error, "planner trajectory is not finite at t=" + std::to_string(st.t));
+    return Vec2::Zero();
+  }
+  const Vec2 a = controller_.acceleration(st.p, st.v, ref, limits_.a_max);
+  return PointMass::next_velocity(st.v, a, s_.step_s, limits_.a_max, limits_.v_max);
+}
+
+void TrialRun::fly() {
+  const double dt = s_.step_s;
+  const double rate = planner_->rate_hz();
+  if (!(rate > 0.0) || !std::isfinite(rate)) {
+    end(Outcome::Error, "planner rate_hz is not a positive number");
+    return;
+  }
+  Schedule scans(1.0 / lidar_.period(), dt), plans(rate, dt);
+  const long timeout_steps = static_cast<long>(std::ceil(s_.trials.timeout_s / dt - kScheduleTolerance));
+  const long step_cap = timeout_steps + opt_.loop.step_cap_margin;
+
+  RobotState st = state();
+  planner_->reset(st, s_.robot.goal, limits_);
+  hash_.add(st.p, st.v);
+  min_clearance_ = world_.clearance();
+  for (;;) {
+    st = state();
+    if (observer_) observer_->on_step(world_, st, scan_ ? &*scan_ : nullptr, trajectory_.get());
+    if (!finite(st.p) || !finite(st.v)) {
+      end(Outcome::Error, "non-finite robot state at t=" + std::to_string(st.t));
+      return;
+    }
+    if (const auto& hit = world_.collision()) {
+      rec_.collided_with = hit->id;
+      rec_.collided_class = hit->obstacle >= 0 ? to_string(hit->cls) : "bounds";
+      rec_.collided_was_standing =
+          hit->obstacle >= 0 && world_.was_standing(hit->obstacle, opt_.loop.standing_window_s);
+      end(Outcome::Collision);
+      return;
+    }
+    if ((st.p - s_.robot.goal).norm() <= s_.trials.goal_tolerance) {
+      end(Outcome::Success);
+      return;
+    }
+    if (world_.step_index() >= timeout_steps || world_.step_index() >= step_cap) {
+      end(Outcome::Timeout);
+      return;
+    }
+    if (scans.due(st.t)) scan_ = lidar_.scan(world_, st.t);
+    if (plans.due(st.t)) {
+      plan(st);
+      if (ended_) return;
+    }
+    if (!trajectory_ && st.t >= opt_.loop.no_trajectory_timeout_s) {
+      end(Outcome::Failure, "planner produced no trajectory in " +
+                                std::to_string(opt_.loop.no_trajectory_timeout_s) + " s");
+      return;
+    }
+    const Vec2 v_next = command(st);
+    if (ended_) return;
+    world_.set_robot_velocity(v_next);
+    world_.step();
+    accel_ = (v_next - st.v) / dt;
+    const Vec2& p = world_.robot_position();
+    path_length_ += (p - st.p).norm();
+    min_clearance_ = std::min(min_clearance_, world_.clearance());
+    hash_.add(p, world_.robot_velocity());
+  }
+}
+
+void TrialRun::summarise() {
+  rec_.flight_s = world_.time();
+  rec_.path_length_m = path_length_;
+  // Finite for JSON: without obstacles in reach the clearance is capped at
+  // the size of the world; an overlap counts as zero distance.
+  const double cap = (s_.bounds_max - s_.bounds_min).norm();
+  rec_.min_clearance_m = std::clamp(min_clearance_, 0.0, cap);
+  rec_.trajectory_hash = hash_.hex();
+  rec_.plan_ms_samples = plan_ms_;
+  if (!plan_ms_.empty()) {
+    rec_.plan_ms_mean = std::accumulate(plan_ms_.begin(), plan_ms_.end(), 0.0) / static_cast<double>(plan_ms_.size());
+    rec_.plan_ms_p50 = percentile(plan_ms_, 50);
+    rec_.plan_ms_p90 = percentile(plan_ms_, 90);
+    rec_.plan_ms_p99 = percentile(plan_ms_, 99);
+    rec_.plan_ms_max = *std::max_element(plan_ms_.begin(), plan_ms_.end());
+  }
+}
+
+}  // namespace
+
+TrialRecord run_trial(const Scenario& scenario, const std::string& planner_name, int trial_index,
+                      const TrialOptions& options) {
+  return run_trial(scenario, planner_name, trial_index, options, nullptr);
+}
+
+TrialRecord run_trial(const Scenario& scenario, const std::string& planner_name, int trial_index,
+                      const TrialOptions& options, TrialObserver* observer) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  TrialRecord rec;
+  rec.scenario = scenario.name;
+  rec.planner = planner_name;
+  rec.trial = trial_index;
+  rec.seed = options.master_seed;
+
+  // Input faults (unknown planner, bad parameters, a bad scenario) throw.
+  const PlannerInfo& info = find_planner(planner_name);
+  const Scenario drawn = draw_trial(scenario, options.master_seed, trial_index);
+  nlohmann::json params = nlohmann::json::object();
+  if (drawn.planner.is_object() && drawn.planner.contains(planner_name)) params = drawn.planner[planner_name];
+  std::unique_ptr<Planner> planner = info.make(params);
+  TrialRun run(drawn, planner_name, trial_index, options, std::move(planner), observer, rec);
+
+  // From here on every fault is the trial's outcome.
+  try {
+    run.fly();
+  } catch (const std::exception& e) {
+    rec.outcome = Outcome::Error;
+    rec.message = std::string("exception: ") + e.what();
+  } catch (...) {
+    rec.outcome = Outcome::Error;
+    rec.message = "unknown exception";
+  }
+  run.summarise();
+  rec.sim_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  if (observer) observer->on_end(rec);
+  return rec;
+}
+
+}  // namespace ranav
