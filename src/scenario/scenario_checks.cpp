@@ -17,6 +17,8 @@ namespace {
 constexpr double kMinPolygonEdge = 0.01;
 /// Turns smaller than this (|cross| of unit edges) count as collinear.
 constexpr double kCollinearSine = 1e-9;
+/// Did-you-mean suggestions computed per file (each costs a pass over the ids).
+constexpr int kMaxHints = 20;
 
 std::string num(double x) {
   std::ostringstream os;
@@ -48,22 +50,26 @@ void check_clear(const Scenario& s, const Vec2& p, const std::string& ptr, bool 
   }
 }
 
+/// What check_randomization needs to know about the obstacles, built once.
+struct ObstacleIndex {
+  std::map<std::string, size_t> by_id;
+  std::vector<std::string> ids;
+  int hints_left = kMaxHints;
+};
+
 void check_randomization(const Scenario& s, size_t i, std::vector<SchemaError>& out,
-                         std::map<std::string, size_t>& seen) {
+                         std::map<std::string, size_t>& seen, ObstacleIndex& index) {
   const Randomization& r = s.randomize[i];
   const std::string ptr = "/randomize/" + std::to_string(i);
-  const Obstacle* o = nullptr;
-  std::vector<std::string> ids;
-  for (const auto& ob : s.obstacles) {
-    ids.push_back(ob.id);
-    if (ob.id == r.obstacle) o = &ob;
-  }
-  if (!o) {
-    const std::string hint = did_you_mean(r.obstacle, ids);
+  auto found = index.by_id.find(r.obstacle);
+  if (found == index.by_id.end()) {
+    // did_you_mean is linear in the ids: bounded for files with thousands of entries.
+    const std::string hint = index.hints_left-- > 0 ? did_you_mean(r.obstacle, index.ids) : "";
     out.push_back({ptr + "/obstacle", "no obstacle has id '" + r.obstacle + "'" +
                                           (hint.empty() ? "" : " (did you mean '" + hint + "'?)")});
     return;
   }
+  const Obstacle* o = &s.obstacles[found->second];
   const std::string problem = randomization_problem(*o, r.field);
   if (!problem.empty()) {
     out.push_back({ptr + "/field", "'" + r.field + "' does not apply: " + problem});
@@ -196,8 +202,13 @@ std::vector<SchemaError> check_scenario_semantics(const Scenario& s) {
         b.motion.waypoints.empty())
       out.push_back({ptr + "/behaviour/end", "'loop' needs waypoints (a heading has no end)"});
   }
+  ObstacleIndex index;
+  for (size_t i = 0; i < s.obstacles.size(); ++i) {
+    index.by_id.emplace(s.obstacles[i].id, i);
+    index.ids.push_back(s.obstacles[i].id);
+  }
   std::map<std::string, size_t> seen;
-  for (size_t i = 0; i < s.randomize.size(); ++i) check_randomization(s, i, out, seen);
+  for (size_t i = 0; i < s.randomize.size(); ++i) check_randomization(s, i, out, seen, index);
   return out;
 }
 

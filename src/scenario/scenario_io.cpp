@@ -325,6 +325,14 @@ std::string apply_set_at(json& doc, const std::string& kv) {
     sub = member;
     node = &(*node)[seg];
   }
+  try {
+    const json probe = json::parse(text);
+    static_cast<void>(probe);
+  } catch (const json::out_of_range&) {
+    throw InputError(prefix + pointer_text(ptr) + ": number is too large for a double");
+  } catch (const json::exception&) {
+    // Not JSON: parse_set_value keeps it as text.
+  }
   *node = parse_set_value(text);
   return ptr;
 }

@@ -175,6 +175,7 @@ TEST_CASE("bad --set overrides are reported as the override's fault", "[scenario
        "/obstacles/0/behaviour/sped: unknown key (did you mean 'speed'?)"},
       {"obstacles.tree_1.behaviour.type=dynamic",
        "--set obstacles.tree_1.behaviour.type=dynamic: /obstacles/1/behaviour/type: buildings, walls and trees are static"},
+      {"robot.v_max=1e400", "--set robot.v_max=1e400: /robot/v_max: number is too large for a double"},
       {"trials.count=2.5", "--set trials.count=2.5: /trials/count: expected an integer, got 2.5"},
       {"sensor.fov_deg=[[[[1]]]]", "--set sensor.fov_deg=[[[[1]]]]: /sensor/fov_deg: expected a number, got array"},
       {"sensor.range=" + std::string(100, '[') + std::string(100, ']'), "value nests deeper than 64 levels"},
@@ -306,4 +307,13 @@ TEST_CASE("distance to a footprint: rotated box, polygon of either winding, circ
   CHECK(convexity_problem({Vec2(0, 0), Vec2(2, 0), Vec2(0, 2), Vec2(2, 2)}) != "");  // a bow tie
   CHECK(convexity_problem({Vec2(0, 0), Vec2(1, 0), Vec2(2, 0), Vec2(1, 1)}) != "");  // collinear
   CHECK(convexity_problem({Vec2(0, 0), Vec2(1, 0), Vec2(1, 1)}) == "");
+}
+
+TEST_CASE("thousands of errors are summarised, not all printed", "[scenario]") {
+  nlohmann::json doc = nlohmann::json::parse(kMinimal);
+  for (int i = 0; i < 2000; ++i)
+    doc["randomize"].push_back({{"obstacle", "q" + std::to_string(i)}, {"field", "speed"}, {"uniform", {0, 1}}});
+  const auto msgs = validate_scenario_text(doc.dump(), "many.json");
+  REQUIRE(msgs.size() == 51);
+  CHECK_THAT(msgs.back(), Catch::Contains("many.json: ... and 1950 more errors"));
 }
