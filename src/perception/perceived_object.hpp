@@ -1,6 +1,7 @@
 // What perception hands to the planners: objects with a class, an obstacle
 // type (Section IV of the paper), a position, an extent and a velocity.
 #pragma once
+#include <nlohmann/json.hpp>
 #include <vector>
 
 #include "common/geometry.hpp"
@@ -35,6 +36,9 @@ struct PerceivedObject {
   /// most of the latest cluster's rays hit. Planners must never read it.
   int truth_id = -1;
 };
+
+/// A trace record: {id, class, type, p, v, radius, half_extent, yaw, last_seen, first_seen, hits, truth_id}.
+nlohmann::json to_json(const PerceivedObject& o);
 
 /// A convex building corner bounding space the sensor has not seen: a risk
 /// source for the paper's occlusion scene (scene 2).
