@@ -62,6 +62,11 @@ bool has_type(const json& v, const std::string& t) {
   return false;
 }
 
+/// "1 item", "3 items".
+std::string count_of(const json& n, const char* noun) {
+  return n.dump() + " " + noun + (n == json(1) ? "" : "s");
+}
+
 /// Number of Unicode code points of a UTF-8 string (continuation bytes skipped).
 size_t code_points(const std::string& s) {
   size_t n = 0;
@@ -172,19 +177,19 @@ void JsonSchema::check_keywords(const json& s, const json& v, const std::string&
   if (v.is_string()) {
     const size_t n = code_points(v.get<std::string>());
     if (auto m = s.find("minLength"); m != s.end() && m->is_number() && n < m->get<double>())
-      out.push_back({ptr, "must have at least " + m->dump() + " characters"});
+      out.push_back({ptr, "must have at least " + count_of(*m, "character")});
     if (auto m = s.find("maxLength"); m != s.end() && m->is_number() && n > m->get<double>())
-      out.push_back({ptr, "must have at most " + m->dump() + " characters, has " + std::to_string(n)});
+      out.push_back({ptr, "must have at most " + count_of(*m, "character") + ", has " + std::to_string(n)});
   }
   if (v.is_array()) {
     const size_t n = v.size();
     bool count_ok = true;
     if (auto m = s.find("minItems"); m != s.end() && m->is_number() && n < m->get<double>()) {
-      out.push_back({ptr, "expected at least " + m->dump() + " items, got " + std::to_string(n)});
+      out.push_back({ptr, "expected at least " + count_of(*m, "item") + ", got " + std::to_string(n)});
       count_ok = false;
     }
     if (auto m = s.find("maxItems"); m != s.end() && m->is_number() && n > m->get<double>()) {
-      out.push_back({ptr, "expected at most " + m->dump() + " items, got " + std::to_string(n)});
+      out.push_back({ptr, "expected at most " + count_of(*m, "item") + ", got " + std::to_string(n)});
       count_ok = false;
     }
     auto items = s.find("items");

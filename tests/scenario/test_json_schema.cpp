@@ -42,7 +42,7 @@ TEST_CASE("types, ranges, items and unknown keys", "[schema]") {
   CHECK(errors_of(kShapes, json::parse(R"({"shape": {"type": "circle", "radius": 1}, "tags": ["a", "", "c"]})")) ==
         "/tags: expected at most 2 items, got 3\n");
   CHECK(errors_of(kShapes, json::parse(R"({"shape": {"type": "circle", "radius": 1}, "tags": [""]})")) ==
-        "/tags/0: must have at least 1 characters\n");
+        "/tags/0: must have at least 1 character\n");
   CHECK(errors_of(kShapes, json::parse(R"({"shap": 1})")) ==
         "/: missing required field 'shape'\n/shap: unknown key (did you mean 'shape'?)\n");
   CHECK(errors_of(kShapes, json::parse("3")) == "/: expected an object, got number\n");

@@ -135,6 +135,7 @@ TEST_CASE("bad input is rejected with the right place", "[scenario]") {
       {"bad_shape_type.json", {}, "/obstacles/0/shape/type: 'boxx' is not one of box, circle, polygon (did you mean 'box'?)"},
       {"trigger_missing_distance.json", {}, "/obstacles/0/behaviour/triggers/0: missing required field 'distance'"},
       {"heading_and_waypoints.json", {}, "/obstacles/0/behaviour: has more than one of 'waypoints', 'heading_deg'"},
+      {"sudden_start_no_triggers.json", {}, "/obstacles/0/behaviour/triggers: expected at least 1 item, got 0"},
       {"static_dynamic.json", {}, "/obstacles/0/behaviour/type: buildings, walls and trees are static"},
       {"duplicate_id.json", {}, "/obstacles/1/id: duplicate id 'p1'"},
       {"nonconvex_polygon.json", {}, "/obstacles/0/shape/vertices: the polygon is not convex"},
