@@ -45,7 +45,7 @@ RiskInformedAStar::RiskInformedAStar(RAStarParams params) : params_(std::move(pa
 
 void RiskInformedAStar::begin_search(size_t cells) {
   if (nodes_.size() != cells) {
-    nodes_.assign(cells, Node{0.0, 0.0, -1, 0, 0});
+    nodes_.assign(cells, Node{0.0, -1, 0, 0});
     generation_ = 0;
   }
   if (++generation_ == 0) {  // wrapped: clear the stamps once every 2^32 searches
@@ -111,11 +111,10 @@ RAStarResult RiskInformedAStar::search(const Grid2D<uint8_t>& occ, const RiskGri
   {
     Node& s = nodes_[s_idx];
     s.g = 0.0;
-    s.f = heuristic(start.x, start.y, occ.cell_center(start));
     s.parent = -1;
     s.stamp = gen;
     s.closed = 0;
-    open_.push_back({s.f, 0.0, s_idx});
+    open_.push_back({heuristic(start.x, start.y, occ.cell_center(start)), 0.0, s_idx});
   }
 
   const PopsLater later;
@@ -125,7 +124,9 @@ RAStarResult RiskInformedAStar::search(const Grid2D<uint8_t>& occ, const RiskGri
     const OpenEntry e = open_.back();
     open_.pop_back();
     Node& cur = nodes_[e.index];
-    if (cur.closed || e.f != cur.f || e.g != cur.g) continue;  // stale entry
+    // Stale entry: closed, or the node got a strictly smaller g after this push
+    // (g only ever decreases, so the live entry is the one with the node's g).
+    if (cur.closed || e.g != cur.g) continue;
     if (e.index == goal_idx) {
       found = true;
       break;
@@ -184,7 +185,6 @@ RAStarResult RiskInformedAStar::search(const Grid2D<uint8_t>& occ, const RiskGri
         f += lambda * rs.risk + alpha * G;
       }
       nxt.g = g_new;
-      nxt.f = f;
       nxt.parent = static_cast<int32_t>(e.index);
       nxt.stamp = gen;
       nxt.closed = 0;

@@ -64,9 +64,8 @@ class RiskInformedAStar {
  private:
   struct Node {
     double g;
-    double f;
     int32_t parent;
-    uint32_t stamp;  // == generation_ when g, f, parent and closed belong to this search
+    uint32_t stamp;  // == generation_ when g, parent and closed belong to this search
     uint8_t closed;
   };
   struct OpenEntry {

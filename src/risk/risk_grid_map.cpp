@@ -221,6 +221,7 @@ void axis_weights(double u, int n, int* i0, int* i1, double* t) {
 }  // namespace
 
 double RiskGridMap::risk_at(const Vec2& p) const {
+  if (samples_.size() == 0) return 0.0;  // a default-constructed map carries no risk
   const double res = samples_.resolution();
   int x0, x1, y0, y1;
   double tx, ty;
@@ -232,6 +233,7 @@ double RiskGridMap::risk_at(const Vec2& p) const {
 }
 
 Vec2 RiskGridMap::gradient_at(const Vec2& p) const {
+  if (samples_.size() == 0) return Vec2::Zero();
   const double res = samples_.resolution();
   int x0, x1, y0, y1;
   double tx, ty;

@@ -64,7 +64,7 @@ class RiskGridMap {
   const Vec2& gradient(const Cell& c) const { return samples_[c].gradient; }
   /// The sample at a flat cell index (O(1)).
   const RiskSample& sample(size_t index) const { return samples_.at_index(index); }
-  /// R at a world point, bilinear between cell centres (clamped at the border).
+  /// R at a world point, bilinear between cell centres (clamped at the border; 0 on an empty map).
   double risk_at(const Vec2& p) const;
   /// grad R at a world point, bilinear interpolation of the analytic cell gradients.
   Vec2 gradient_at(const Vec2& p) const;

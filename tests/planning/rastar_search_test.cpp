@@ -245,4 +245,11 @@ TEST_CASE("R-A* is deterministic and reusable; risk maps of another geometry are
   for (int id = 0; id < risk.id_count(); ++id) fine.add_source(risk.source(id));
   const RAStarResult c = RiskInformedAStar().search(occ, fine, dyn, {0, 0}, {39, 29});
   CHECK(c.status == a.status);
+  // No risk map at all (default-constructed) is zero risk: an optimal path.
+  RAStarParams zero;
+  zero.lambda = zero.alpha = 0.0;
+  const RAStarResult d = RiskInformedAStar().search(occ, RiskGridMap(), {}, {0, 0}, {39, 29});
+  const RAStarResult e = RiskInformedAStar(zero).search(occ, risk, {}, {0, 0}, {39, 29});
+  REQUIRE(d.status == e.status);
+  CHECK(d.length == Approx(e.length));
 }
