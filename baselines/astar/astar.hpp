@@ -4,7 +4,10 @@
 //
 // Octile step costs, no corner cutting (see grid_graph.hpp), octile heuristic
 // (consistent, so with heuristic_weight 1 the first expansion of the goal is
-// optimal and no node is reopened).
+// optimal and no node is reopened). g is kept as counts of straight and
+// diagonal steps and f is evaluated from the summed counts: two nodes on
+// equally short paths then get bit-identical f (a float sum of steps would
+// differ in the last bits and defeat the tie-break, widening the search).
 //
 // Deterministic tie-breaking: the open list pops the smallest f; among equal f
 // the largest g (the node deepest along its path, which keeps the search on
@@ -49,7 +52,8 @@ class AStarSearch {
 
  private:
   struct Node {
-    double g;
+    int32_t g_straight;  // g as step counts, so that g and f are functions of integers:
+    int32_t g_diagonal;  // equal-length paths then tie exactly and the g tie-break works
     int32_t parent;
     uint32_t stamp;  // == generation_ when g/parent/closed belong to the current search
     uint8_t closed;
