@@ -19,6 +19,8 @@ int run_cli(int argc, char** argv) {
   register_path(app, exit_code);
   register_sweep(app, exit_code);
   register_merge(app, exit_code);
+  register_regress(app, exit_code);
+  register_pathbench(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

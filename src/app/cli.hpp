@@ -17,5 +17,7 @@ void register_planners(CLI::App& app, int& exit_code);
 void register_path(CLI::App& app, int& exit_code);
 void register_sweep(CLI::App& app, int& exit_code);
 void register_merge(CLI::App& app, int& exit_code);
+void register_regress(CLI::App& app, int& exit_code);
+void register_pathbench(CLI::App& app, int& exit_code);
 
 }  // namespace ranav

@@ -106,7 +106,7 @@ int representative_map(const PathBenchRun& run) {
     const MapRecord& m = run.records[i];
     bool all = true;
     for (const auto& e : m.statics) all = all && e.reached;
-    for (const auto& e : m.dynamics) all = all && e.reached;
+    for (const auto& e : m.dynamics) all = all && e.reached && e.first_trigger_step >= 0;
     if (!all || m.statics[a].length <= 0) continue;
     ok.push_back(static_cast<int>(i));
     ratios.push_back(m.statics[r].length / m.statics[a].length);
@@ -196,9 +196,9 @@ std::string report_markdown(PathBenchRun& run, const std::vector<PlannerSummary>
   if (rep >= 0) {
     const MapRecord& m = run.records[rep];
     o << "## Representative map (map " << m.index << ")\n\n";
-    o << "Chosen by rule, not by outcome: among the maps on which every planner reached the goal in both "
-         "environments, the map whose static R-A*/A* length ratio is closest to the median ratio (ties: lowest "
-         "index). Start (" << m.map.start.x << ", " << m.map.start.y << "), goal (" << m.map.goal.x << ", "
+    o << "Chosen by rule, not by which method looks best: among the maps on which every planner reached the "
+         "goal in both environments and every dynamic episode triggered a block, the map whose static R-A*/A* "
+         "length ratio is closest to the median of those maps' ratios (ties: lowest index). Start (" << m.map.start.x << ", " << m.map.start.y << "), goal (" << m.map.goal.x << ", "
       << m.map.goal.y << "), " << m.map.movable.size() << " movable block(s).\n\n";
     o << "| Scene | Method | Path length | Minimum safe distance | Collision steps | Paper: length | Paper: distance |\n";
     o << "|---|---|---:|---:|---:|---:|---:|\n";

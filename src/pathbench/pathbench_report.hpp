@@ -33,9 +33,9 @@ struct PlannerSummary {
 std::vector<PlannerSummary> summarize(const PathBenchRun& run);
 
 /// Index (into run.records) of the representative map: among maps where every
-/// static and dynamic run reached the goal, the one whose static R-A*/A*
-/// length ratio is closest to the median of those ratios (ties: lowest index);
-/// -1 when no map qualifies.
+/// static and dynamic run reached the goal and every dynamic run triggered a
+/// block, the one whose static R-A*/A* length ratio is closest to the median
+/// of those ratios (ties: lowest index); -1 when no map qualifies.
 int representative_map(const PathBenchRun& run);
 
 /// pathsearch.csv: one row per summary.
