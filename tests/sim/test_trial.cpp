@@ -1,0 +1,87 @@
+// The trial loop: outcomes, records, the observer, the registry.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "sim/planner_registry.hpp"
+#include "sim/trial.hpp"
+#include "sim/trial_observer.hpp"
+#include "tests/sim/reference_scenario.hpp"
+
+using namespace ranav;
+using namespace ranav::test;
+
+TEST_CASE("the registry is sorted by name and suggests the closest name for a typo", "[sim][registry]") {
+  const auto& r = planner_registry();
+  REQUIRE_FALSE(r.empty());
+  for (size_t i = 1; i < r.size(); ++i) CHECK(r[i - 1].name < r[i].name);
+  CHECK(find_planner("straight").name == "straight");
+  CHECK_THROWS_AS(find_planner("straigth"), InputError);
+  CHECK_THROWS_WITH(find_planner("straigth"), Catch::Contains("did you mean 'straight'"));
+  for (const PlannerInfo& p : r) {
+    CHECK_FALSE(p.summary.empty());
+    CHECK(p.defaults().is_object());
+    CHECK(p.make(nlohmann::json::object()) != nullptr);
+  }
+}
+
+TEST_CASE("a trial that cannot reach its goal in time is a timeout at timeout_s", "[sim][trial]") {
+  Scenario s = empty_scenario("far");
+  s.robot.goal = Vec2(45, 0);
+  s.trials.timeout_s = 3.0;
+  const TrialRecord r = run_trial(s, "straight", 0, TrialOptions{});
+  CHECK(r.outcome == Outcome::Timeout);
+  CHECK(r.flight_s == Approx(3.0).margin(1e-9));
+  CHECK(r.plan_calls == 30);  // 10 Hz over [0, 3)
+  CHECK(r.plan_ms_samples.size() == 30u);
+  CHECK(r.plan_ms_max >= r.plan_ms_p99);
+  CHECK(r.plan_ms_p99 >= r.plan_ms_p50);
+  CHECK(r.trajectory_hash.size() == 16);
+}
+
+TEST_CASE("a numerical fault in a trial becomes an error outcome with a message", "[sim][trial]") {
+  Scenario s = empty_scenario("nan");
+  s.robot.a_max = std::nan("");  // the straight profile becomes NaN
+  TrialRecord r;
+  REQUIRE_NOTHROW(r = run_trial(s, "straight", 0, TrialOptions{}));
+  CHECK(r.outcome == Outcome::Error);
+  CHECK(r.message.find("not finite") != std::string::npos);
+}
+
+TEST_CASE("an unknown planner is an input error", "[sim][trial]") {
+  CHECK_THROWS_AS(run_trial(empty_scenario(), "nope", 0, TrialOptions{}), InputError);
+}
+
+namespace {
+/// Counts steps and checks that the observer sees what the record reports.
+struct Counter : TrialObserver {
+  long steps = 0, scans = 0;
+  double last_scan_t = -1, last_t = -1;
+  bool saw_trajectory = false, ended = false;
+  void on_step(const World& w, const RobotState& st, const Scan* scan, const Trajectory* traj) override {
+    ++steps;
+    last_t = st.t;
+    CHECK(st.t == w.time());
+    if (scan && scan->t != last_scan_t) {
+      ++scans;
+      last_scan_t = scan->t;
+    }
+    if (traj) saw_trajectory = true;
+  }
+  void on_end(const TrialRecord&) override { ended = true; }
+};
+}  // namespace
+
+TEST_CASE("an observer sees every step without changing the trial", "[sim][observer]") {
+  const Scenario s = reference_scenario();
+  Counter c;
+  const TrialRecord watched = run_trial(s, "straight", 1, TrialOptions{}, &c);
+  const TrialRecord plain = run_trial(s, "straight", 1, TrialOptions{});
+  CHECK(watched.trajectory_hash == plain.trajectory_hash);
+  CHECK(c.ended);
+  CHECK(c.saw_trajectory);
+  CHECK(c.last_t == Approx(watched.flight_s));
+  CHECK(c.steps == std::lround(watched.flight_s / s.step_s) + 1);
+  // Scans at 10 Hz from t = 0; the final state is observed before the loop
+  // would take another scan.
+  CHECK(c.scans == static_cast<long>(std::ceil(watched.flight_s * s.sensor.rate_hz - 1e-9)));
+}
