@@ -70,14 +70,14 @@ ranav_module(perception  src/perception  DEPS ranav_sensing ranav_risk)
 ranav_module(trajectory  src/trajectory  DEPS ranav_common lbfgspp)
 ranav_module(control     src/control     DEPS ranav_trajectory)
 ranav_module(metrics     src/metrics     DEPS ranav_common)
-ranav_module(astar       baselines/astar DEPS ranav_common)
+ranav_module(astar       baselines/astar DEPS ranav_common ranav_perception ranav_trajectory)
 ranav_module(dstar       baselines/dstar DEPS ranav_common ranav_astar)
 ranav_module(planning    src/planning    DEPS ranav_sensing ranav_perception ranav_risk ranav_trajectory ranav_astar)
 ranav_module(pathbench src/pathbench DEPS ranav_planning ranav_astar ranav_dstar ranav_risk ${OpenCV_LIBS})
 ranav_module(straight    baselines/straight DEPS ranav_planning)
 ranav_module(ego         baselines/ego   DEPS ranav_planning)
 ranav_module(sim         src/sim         DEPS ranav_world ranav_sensing ranav_planning ranav_control ranav_metrics
-                                              ranav_straight ranav_ego Threads::Threads)
+                                              ranav_straight ranav_ego ranav_astar ranav_dstar Threads::Threads)
 ranav_module(render      render          DEPS ranav_sim ${OpenCV_LIBS} PkgConfig::OSMESA)
 ranav_module(app         src/app         DEPS ranav_sim ranav_render ranav_metrics ranav_pathbench CLI11::CLI11)
 
@@ -115,13 +115,20 @@ if(RANAV_BUILD_TESTS)
   ranav_tests(metrics     tests/metrics     DEPS ranav_metrics)
   ranav_tests(planning    tests/planning    DEPS ranav_planning)
   ranav_tests(pathbench   tests/pathbench   DEPS ranav_pathbench)
-  ranav_tests(astar       tests/baselines/astar DEPS ranav_astar)
-  ranav_tests(dstar       tests/baselines/dstar DEPS ranav_dstar)
+  ranav_tests(astar       tests/baselines/astar DEPS ranav_astar ranav_sim)
+  ranav_tests(dstar       tests/baselines/dstar DEPS ranav_dstar ranav_sim)
   ranav_tests(straight    tests/baselines/straight DEPS ranav_straight ranav_sim)
   ranav_tests(ego         tests/baselines/ego DEPS ranav_ego ranav_sim)
   ranav_tests(sim         tests/sim         DEPS ranav_sim)
   ranav_tests(render      tests/render      DEPS ranav_render)
   ranav_tests(app         tests/app         DEPS ranav_app)
+  # The CI regression: the committed success counts of a reduced batch must
+  # not change; `build/ranav regress --bless` re-blesses them.
+  add_test(NAME regression_success_counts
+    COMMAND ranav regress --baseline ${CMAKE_SOURCE_DIR}/results/baseline.json
+            --out ${CMAKE_BINARY_DIR}/regress --jobs 2
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(regression_success_counts PROPERTIES TIMEOUT 900)
   # Tests that run build/ranav need it built first.
   foreach(t app sim)
     if(TARGET test_${t})

@@ -19,6 +19,8 @@ void PathTrajectoryParams::describe(ParamTable& t) {
         0.1, 1e4);
   t.add("knot_interval_s", knot_interval_s, "target B-spline knot interval (s)", 0.01, 10);
   t.add("profile_step_m", profile_step_m, "arc-length step of the speed profile (m)", 0.001, 10);
+  t.add("blend_min_s", blend_min_s,
+        "shortest time over which the robot's velocity and acceleration blend into the profile (s)", 0.01, 100);
   t.add("limit_tolerance", limit_tolerance,
         "time reallocation when |v| or |a| exceed v_max or a_max by more than this fraction", 0, 1);
   t.add("max_reallocations", max_reallocations, "time reallocations per trajectory", 0, 1000);
@@ -142,42 +144,60 @@ void speed_profile(std::vector<ProfilePoint>& pts, double v_start, double a_t, s
   }
 }
 
-/// Positions at K uniform times over the profile (constant acceleration
-/// between profile points).
-std::vector<Vec2> sample_uniform_time(const std::vector<ProfilePoint>& pts, const std::vector<double>& v,
-                                      double knot_interval, double& ts) {
-  const size_t n = pts.size();
-  std::vector<double> t(n, 0.0);
-  for (size_t j = 0; j + 1 < n; ++j) {
+/// Times of the profile points (constant acceleration between them).
+std::vector<double> profile_times(const std::vector<ProfilePoint>& pts, const std::vector<double>& v) {
+  std::vector<double> t(pts.size(), 0.0);
+  for (size_t j = 0; j + 1 < pts.size(); ++j) {
     const double ds = pts[j + 1].s - pts[j].s;
     const double vs = v[j] + v[j + 1];
     t[j + 1] = t[j] + (vs > 0.0 ? 2.0 * ds / vs : 0.0);
   }
-  const double total = t[n - 1];
-  if (!(total > kGeomEps)) {
-    ts = knot_interval;
-    return {pts.front().p, pts.back().p};
-  }
-  const int k = std::max(2, static_cast<int>(std::ceil(total / knot_interval - 1e-9)) + 1);
-  ts = total / (k - 1);
-  std::vector<Vec2> out;
-  out.reserve(k);
-  size_t j = 0;
-  for (int i = 0; i < k; ++i) {
-    const double tau = (i == k - 1) ? total : ts * i;
-    while (j + 2 < n && t[j + 1] < tau) ++j;
-    const double dt = t[j + 1] - t[j];
-    const double ds = pts[j + 1].s - pts[j].s;
+  return t;
+}
+
+/// Position on the profile at time tau (tau non-decreasing over calls;
+/// after the end, the end point).
+class ProfileCursor {
+ public:
+  ProfileCursor(const std::vector<ProfilePoint>& pts, const std::vector<double>& v, const std::vector<double>& t)
+      : pts_(pts), v_(v), t_(t) {}
+  Vec2 at(double tau) {
+    const size_t n = pts_.size();
+    if (n == 1 || tau >= t_[n - 1]) return pts_[n - 1].p;
+    while (j_ + 2 < n && t_[j_ + 1] < tau) ++j_;
+    const double dt = t_[j_ + 1] - t_[j_];
+    const double ds = pts_[j_ + 1].s - pts_[j_].s;
     double f = 0.0;
     if (dt > 0.0 && ds > 0.0) {
-      const double h = std::clamp(tau - t[j], 0.0, dt);
-      const double acc = (v[j + 1] - v[j]) / dt;
-      f = std::clamp((v[j] * h + 0.5 * acc * h * h) / ds, 0.0, 1.0);
+      const double h = std::clamp(tau - t_[j_], 0.0, dt);
+      const double acc = (v_[j_ + 1] - v_[j_]) / dt;
+      f = std::clamp((v_[j_] * h + 0.5 * acc * h * h) / ds, 0.0, 1.0);
     }
-    out.push_back(pts[j].p + (pts[j + 1].p - pts[j].p) * f);
+    return pts_[j_].p + (pts_[j_ + 1].p - pts_[j_].p) * f;
   }
-  return out;
-}
+
+ private:
+  const std::vector<ProfilePoint>& pts_;
+  const std::vector<double>& v_;
+  const std::vector<double>& t_;
+  size_t j_ = 0;
+};
+
+/// The robot's momentum blended into the profile: an offset with the given
+/// velocity and acceleration at t = 0 that vanishes, with its derivative,
+/// at t = tau: e_v t (1 - t/tau)^2 + e_a t^2/2 (1 - t/tau)^3. Its
+/// acceleration at t = 0 is e_a - 4 e_v / tau, so tau = 4 |e_v| / a keeps
+/// the velocity correction within a.
+struct MomentumBlend {
+  Vec2 e_v = Vec2::Zero();
+  Vec2 e_a = Vec2::Zero();
+  double tau = 0.0;
+  Vec2 at(double t) const {
+    if (!(t < tau)) return Vec2::Zero();
+    const double w = 1.0 - t / tau;
+    return e_v * (t * w * w) + e_a * (0.5 * t * t * w * w * w);
+  }
+};
 
 /// The polyline without repeated points.
 std::vector<Vec2> dedup(const std::vector<Vec2>& pts) {
@@ -258,29 +278,56 @@ UniformBspline path_to_trajectory(const std::vector<Vec2>& path, const RobotStat
   const double v_cruise = params.speed_fraction * limits.v_max;
   const double a_profile = params.accel_fraction * limits.a_max;
 
+  // The speed profile along the rounded path (a single point: stay there).
+  RoundedPath rounded(params.profile_step_m, v_cruise, a_profile);
+  if (pts.size() == 1) {
+    rounded.start(pts[0]);
+  } else {
+    round_corners(pts, params.corner_deviation_m, rounded);
+  }
+  std::vector<ProfilePoint>& prof = rounded.points();
+  std::vector<double> v;
+  Vec2 v_path = Vec2::Zero(), a_path = Vec2::Zero();
+  if (prof.size() > 1) {
+    const Vec2 u0 = (prof[1].p - prof[0].p).normalized();
+    speed_profile(prof, std::clamp(v0.dot(u0), 0.0, v_cruise), a_profile, v);
+    v_path = u0 * v[0];
+    a_path = u0 * ((v[1] * v[1] - v[0] * v[0]) / (2.0 * (prof[1].s - prof[0].s)));
+  } else {
+    v.assign(1, 0.0);
+  }
+  const std::vector<double> t = profile_times(prof, v);
+  // Where the robot's velocity and acceleration differ from the profile's
+  // start, they are blended in, so the samples agree with the start state.
+  MomentumBlend blend;
+  blend.e_v = v0 - v_path;
+  blend.e_a = a0 - a_path;
+  blend.tau = std::max(params.blend_min_s, 4.0 * blend.e_v.norm() / a_profile);
+  const double total = std::max(t.back(), (blend.e_v.norm() > 0.0 || blend.e_a.norm() > 0.0) ? blend.tau : 0.0);
   std::vector<Vec2> samples;
   double ts = params.knot_interval_s;
-  if (pts.size() == 1) {
-    samples = {pts[0], pts[0]};
+  if (!(total > kGeomEps)) {
+    samples = {prof.front().p, prof.back().p};
   } else {
-    RoundedPath rounded(params.profile_step_m, v_cruise, a_profile);
-    round_corners(pts, params.corner_deviation_m, rounded);
-    std::vector<ProfilePoint>& prof = rounded.points();
-    const Vec2 u0 = (prof[1].p - prof[0].p).normalized();
-    std::vector<double> v;
-    speed_profile(prof, std::clamp(v0.dot(u0), 0.0, v_cruise), a_profile, v);
-    samples = sample_uniform_time(prof, v, params.knot_interval_s, ts);
+    const int k = std::max(2, static_cast<int>(std::ceil(total / params.knot_interval_s - 1e-9)) + 1);
+    ts = total / (k - 1);
+    ProfileCursor cursor(prof, v, t);
+    for (int i = 0; i < k; ++i) {
+      const double tau = (i == k - 1) ? total : ts * i;
+      samples.push_back(cursor.at(tau) + blend.at(tau));
+    }
   }
   UniformBspline spline = fit_uniform_bspline(samples, v0, Vec2::Zero(), a0, Vec2::Zero(), ts, state.t);
   TimeReallocationParams rp;
   rp.v_max = limits.v_max;
   rp.a_max = limits.a_max;
   rp.tolerance = params.limit_tolerance;
-  BoundaryDerivatives boundary;
-  boundary.start_vel = v0;
-  boundary.start_acc = a0;
+  // Without imposed boundary values the refit is the stretched spline
+  // itself: it starts at the robot's position with its velocity divided by
+  // the ratio. Imposing the robot's velocity instead would contradict the
+  // slower samples and raise the peak acceleration at every stretch.
   for (int i = 0; i < params.max_reallocations; ++i)
-    if (!reallocate_time(spline, rp, &boundary).stretched) break;
+    if (!reallocate_time(spline, rp).stretched) break;
   return spline;
 }
 

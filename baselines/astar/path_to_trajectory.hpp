@@ -10,11 +10,16 @@
 //  4. a speed profile along the rounded path: lateral acceleration v^2 / R and
 //     tangential acceleration bounded by accel_fraction * a_max, speed by
 //     speed_fraction * v_max, from the robot's current speed to rest at the end;
-//  5. the profile sampled at a uniform time step and fitted by a uniform cubic
-//     B-spline (fit_uniform_bspline) with the current velocity and
+//  5. the profile sampled at a uniform time step, with the robot's momentum
+//     blended in near the start (the difference between its velocity and
+//     acceleration and the profile's, faded out in a time that keeps the
+//     correction within the acceleration budget), and fitted by a uniform
+//     cubic B-spline (fit_uniform_bspline) with the current velocity and
 //     acceleration at the start and rest at the end;
-//  6. time reallocation (reallocate_time) repeated until the spline is within
-//     v_max and a_max.
+//  6. time reallocation (reallocate_time, EGO's rule) when the fitted spline
+//     still exceeds v_max or a_max: the whole spline is slowed by the ratio,
+//     so its start velocity is the robot's divided by that ratio (a few per
+//     cent in practice; the tracking controller absorbs the step).
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -35,6 +40,7 @@ struct PathTrajectoryParams {
   double horizon_m = 12.0;          // path length turned into a trajectory; beyond, it ends at a local target (m)
   double knot_interval_s = 0.1;     // target B-spline knot interval (s)
   double profile_step_m = 0.05;     // arc-length step of the speed profile (m)
+  double blend_min_s = 0.5;         // shortest time over which the robot's own velocity and acceleration blend into the profile (s)
   double limit_tolerance = 0.02;    // reallocate when |v| or |a| exceed the limit by more than this fraction
   int max_reallocations = 8;        // time reallocations per trajectory
   void describe(ParamTable& t);

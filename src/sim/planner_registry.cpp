@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "baselines/astar/astar_planner.hpp"
+#include "baselines/dstar/dstar_planner.hpp"
 #include "baselines/ego/ego_planner.hpp"
 #include "baselines/straight/straight.hpp"
 #include "common/error.hpp"
@@ -18,6 +20,8 @@ std::vector<PlannerInfo> make_registry() {
       ego_planner_info(),
       ranav_planner_info(),
       ranav_rastar_planner_info(),
+      astar_planner_info(),
+      dstar_planner_info(),
   };
   std::sort(r.begin(), r.end(), [](const PlannerInfo& a, const PlannerInfo& b) { return a.name < b.name; });
   return r;

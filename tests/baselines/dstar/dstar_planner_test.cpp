@@ -1,0 +1,37 @@
+// `dstar` in closed loop: the same scenes as `astar`, and the incremental
+// search agreeing with A* from scratch.
+#include <catch2/catch.hpp>
+
+#include "baselines/dstar/dstar_planner.hpp"
+#include "sim/planner_registry.hpp"
+#include "tests/baselines/astar/grid_planner_scenes.hpp"
+
+using namespace ranav;
+using namespace ranav::test;
+
+TEST_CASE("dstar is registered, names its paper, and takes planner.dstar.<key>", "[dstar][grid_planner]") {
+  const PlannerInfo& info = find_planner("dstar");
+  CHECK_THAT(info.summary, Catch::Contains("Koenig") && Catch::Contains("2002"));
+  const nlohmann::json d = info.defaults();
+  CHECK(d.at("rate_hz") == 10.0);
+  CHECK(d.contains("max_expansions"));
+  CHECK_FALSE(d.contains("heuristic_weight"));
+  CHECK_THROWS_WITH(info.make({{"max_expansion", 10}}), Catch::Contains("max_expansions"));
+}
+
+TEST_CASE("dstar flies the unit scenes in closed loop", "[dstar][grid_planner][trial]") {
+  check_grid_planner_scenes("dstar");
+}
+
+TEST_CASE("dstar and astar fly the same static scene the same way", "[dstar][grid_planner][trial]") {
+  // Both find shortest paths on the same grid; with a unique shortest path
+  // (the wall's gap is off the line) the executed trajectories coincide.
+  const Scenario s = grid_gap_scene();
+  const TrialRecord a = run_trial(s, "astar", 0, TrialOptions{});
+  const TrialRecord d = run_trial(s, "dstar", 0, TrialOptions{});
+  INFO(describe_record(a) << "\n" << describe_record(d));
+  CHECK(a.outcome == Outcome::Success);
+  CHECK(d.outcome == Outcome::Success);
+  CHECK(d.flight_s == Approx(a.flight_s).epsilon(0.05));
+  CHECK(d.path_length_m == Approx(a.path_length_m).epsilon(0.05));
+}
