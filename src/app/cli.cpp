@@ -21,6 +21,7 @@ int run_cli(int argc, char** argv) {
   register_merge(app, exit_code);
   register_regress(app, exit_code);
   register_pathbench(app, exit_code);
+  register_render(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -19,5 +19,6 @@ void register_sweep(CLI::App& app, int& exit_code);
 void register_merge(CLI::App& app, int& exit_code);
 void register_regress(CLI::App& app, int& exit_code);
 void register_pathbench(CLI::App& app, int& exit_code);
+void register_render(CLI::App& app, int& exit_code);
 
 }  // namespace ranav
