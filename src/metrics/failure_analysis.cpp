@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <map>
-#include <set>
 #include <sstream>
 #include <tuple>
 
@@ -46,7 +45,7 @@ std::vector<FailureAnalysisRow> analyse_failures(const std::vector<TrialRecord>&
     row.trials = static_cast<int>(recs.size());
     // (class, standing first): std::map orders false before true, so invert.
     std::map<std::pair<std::string, bool>, CollisionGroup> groups;
-    std::map<std::pair<std::string, bool>, std::set<std::string>> ids;
+    std::map<std::pair<std::string, bool>, std::map<std::string, int>> ids;
     for (const TrialRecord* r : recs) {
       switch (r->outcome) {
         case Outcome::Collision: {
@@ -58,7 +57,7 @@ std::vector<FailureAnalysisRow> analyse_failures(const std::vector<TrialRecord>&
           cg.was_standing = r->collided_was_standing;
           ++cg.count;
           cg.trials.push_back(r->trial);
-          ids[g].insert(r->collided_with);
+          ++ids[g][r->collided_with];
           break;
         }
         case Outcome::Timeout: row.timeout_trials.push_back(r->trial); break;
@@ -68,7 +67,10 @@ std::vector<FailureAnalysisRow> analyse_failures(const std::vector<TrialRecord>&
       }
     }
     for (auto& [g, cg] : groups) {
-      cg.obstacles.assign(ids[g].begin(), ids[g].end());
+      for (const auto& [id, n] : ids[g]) {
+        cg.obstacles.push_back(id);
+        cg.obstacle_counts.push_back(n);
+      }
       row.groups.push_back(cg);
     }
     rows.push_back(std::move(row));
@@ -88,7 +90,8 @@ std::string failure_analysis_markdown(const std::vector<FailureAnalysisRow>& row
     }
     for (const CollisionGroup& g : r.groups) {
       std::string obstacles;
-      for (const std::string& o : g.obstacles) obstacles += (obstacles.empty() ? "" : ", ") + o;
+      for (size_t k = 0; k < g.obstacles.size(); ++k)
+        obstacles += (obstacles.empty() ? "" : ", ") + g.obstacles[k] + " (" + std::to_string(g.obstacle_counts[k]) + ")";
       os << "| " << r.scenario << " | " << planner << " | " << g.hit_class << " | " << (g.was_standing ? "yes" : "no")
          << " | " << g.count << "/" << r.trials << " | " << obstacles << " | " << id_list(g.trials) << " |\n";
     }

@@ -16,6 +16,7 @@ struct CollisionGroup {
   int count = 0;
   std::vector<int> trials;            // trial indices, ascending
   std::vector<std::string> obstacles; // distinct obstacle ids hit, sorted
+  std::vector<int> obstacle_counts;   // collisions with each of `obstacles`
 };
 
 /// All non-successful trials of one scenario x planner x parameter set.
@@ -34,7 +35,8 @@ struct FailureAnalysisRow {
 std::vector<FailureAnalysisRow> analyse_failures(const std::vector<TrialRecord>& records);
 
 /// Markdown: one table row per (scenario, planner, class, standing) with the
-/// count and the trial ids, then the timeouts, failures and errors.
+/// count, the obstacles hit (with their counts) and the trial ids, then the
+/// timeouts, failures and errors.
 std::string failure_analysis_markdown(const std::vector<FailureAnalysisRow>& rows);
 
 }  // namespace ranav

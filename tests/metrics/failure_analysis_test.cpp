@@ -47,6 +47,7 @@ TEST_CASE("failure analysis counts collisions by class and standing, with the tr
   CHECK(e.groups[0].count == 3);
   CHECK(e.groups[0].trials == std::vector<int>{0, 3, 7});
   CHECK(e.groups[0].obstacles == std::vector<std::string>{"ped_crossing", "ped_hidden"});
+  CHECK(e.groups[0].obstacle_counts == std::vector<int>{1, 2});
   CHECK(e.groups[1].hit_class == "person");
   CHECK_FALSE(e.groups[1].was_standing);
   CHECK(e.groups[1].trials == std::vector<int>{1});
@@ -62,8 +63,8 @@ TEST_CASE("failure analysis counts collisions by class and standing, with the tr
   CHECK(rows[2].failure_trials == std::vector<int>{1});
 
   const std::string md = failure_analysis_markdown(rows);
-  CHECK(md.find("| s1 | ego | person | yes | 3/7 | ped_crossing, ped_hidden | 0, 3, 7 |") != std::string::npos);
-  CHECK(md.find("| s1 | ego | vehicle | no | 1/7 | car_1 | 4 |") != std::string::npos);
+  CHECK(md.find("| s1 | ego | person | yes | 3/7 | ped_crossing (1), ped_hidden (2) | 0, 3, 7 |") != std::string::npos);
+  CHECK(md.find("| s1 | ego | vehicle | no | 1/7 | car_1 (1) | 4 |") != std::string::npos);
   CHECK(md.find("| s1 | ranav | (none) | - | 0/1 | - | - |") != std::string::npos);
   CHECK(md.find("| s1 | ego | 5 | - | - |") != std::string::npos);
   CHECK(md.find("| s2 | ego | - | 1 | 0 |") != std::string::npos);
