@@ -106,9 +106,10 @@ bool AnchorPairBuilder::pairs_for_segment(const ControlPoints& q, const Occupanc
     // March from the guide path back towards Q_j; p is the last free sample
     // before the first blocked one (the obstacle's surface, one step out).
     Vec2 p = qj;
-    for (double s = len; s >= 0.0; s -= res) {
-      const Vec2 x = qj + dir * (s / len);
-      if (is_blocked(grid, x)) {
+    const int steps = static_cast<int>(std::ceil(len / res));
+    for (int k = steps; k >= 0; --k) {
+      const double s = std::min(len, k * res);
+      if (is_blocked(grid, qj + dir * (s / len))) {
         p = qj + dir * (std::min(len, s + res) / len);
         break;
       }

@@ -167,6 +167,31 @@ PlanResult LocalPlanner::plan(const PlannerInput& in) {
   std::string why;
   PlanResult failed;
   failed.status = PlanResult::Status::Failed;
+
+  // The safety check (20 Hz) runs whenever a planned trajectory is followed,
+  // also while new plans keep failing.
+  if (traj_ && state_ != FsmState::EmergencyStop && t >= next_safety_t_) {
+    next_safety_t_ += 1.0 / params_.safety.rate_hz;
+    if (next_safety_t_ <= t) next_safety_t_ = t + 1.0 / params_.safety.rate_hz;
+    const SafetyVerdict v =
+        check_trajectory(*traj_, t, limits_.v_max, world_->occupancy(), params_.safety);
+    if (v.collision) {
+      const TrajectoryPoint now = traj_->sample(t);
+      if (make_plan(t, now, true, why)) {
+        state_ = FsmState::ExecTraj;
+        return ok();
+      }
+      if (v.time - t < params_.safety.emergency_time) {
+        traj_ = make_braking_trajectory(now, t, limits_.a_max);
+        state_ = FsmState::EmergencyStop;
+        return ok();
+      }
+      state_ = FsmState::ReplanTraj;
+      failed.message = why;
+      return failed;
+    }
+  }
+
   switch (state_) {
     case FsmState::Init:
     case FsmState::WaitTarget:
@@ -176,7 +201,6 @@ PlanResult LocalPlanner::plan(const PlannerInput& in) {
       TrajectoryPoint start{in.state.p, in.state.v, in.state.a};
       if (make_plan(t, start, false, why)) {
         state_ = FsmState::ExecTraj;
-        next_safety_t_ = t + 1.0 / params_.safety.rate_hz;
         return ok();
       }
       failed.message = why;
@@ -198,25 +222,7 @@ PlanResult LocalPlanner::plan(const PlannerInput& in) {
       break;
   }
 
-  // EXEC_TRAJ: the safety check first (20 Hz), then the replanning thresholds.
-  if (t >= next_safety_t_) {
-    next_safety_t_ += 1.0 / params_.safety.rate_hz;
-    if (next_safety_t_ <= t) next_safety_t_ = t + 1.0 / params_.safety.rate_hz;
-    const SafetyVerdict v =
-        check_trajectory(*traj_, t, limits_.v_max, world_->occupancy(), params_.safety);
-    if (v.collision) {
-      const TrajectoryPoint now = traj_->sample(t);
-      if (make_plan(t, now, true, why)) return ok();
-      if (v.time - t < params_.safety.emergency_time) {
-        traj_ = make_braking_trajectory(now, t, limits_.a_max);
-        state_ = FsmState::EmergencyStop;
-        return ok();
-      }
-      state_ = FsmState::ReplanTraj;
-      failed.message = why;
-      return failed;
-    }
-  }
+  // EXEC_TRAJ: the replanning thresholds.
   if (dg < params_.fsm.thresh_no_replan) return keep;
   const bool ended = t >= traj_->end_time();
   if (ended || (in.state.p - traj_start_pos_).norm() >= params_.fsm.thresh_replan) {

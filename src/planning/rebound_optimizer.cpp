@@ -34,6 +34,10 @@ void ReboundParams::describe(ParamTable& t) {
         "relative excess over v_max/a_max that triggers time reallocation (EGO: 0.05)", 0, 10);
   t.add("collision_sample_step", collision_sample_step,
         "spacing of the back-end's collision check [m]", 1e-3, 1);
+  t.add("pair_memory", pair_memory,
+        "keep the previous plan's anchor pairs while their obstacle is mapped (not in released EGO)");
+  t.add("pair_memory_radius", pair_memory_radius,
+        "a remembered pair acts on control points within this distance of its p [m]", 0, 100);
 }
 
 const char* to_string(ReboundStatus s) {
@@ -95,6 +99,21 @@ std::vector<char> newly_colliding(const ControlPoints& q, const OccupancyGrid& g
 
 }  // namespace
 
+void ReboundOptimizer::recall_pairs(const ControlPoints& q, const OccupancyGrid& grid, int last,
+                                    AnchorPairs& pairs) const {
+  const double r2 = params_.pair_memory_radius * params_.pair_memory_radius;
+  const double dist0 = params_.optimizer.dist0;
+  for (const AnchorPair& m : memory_) {
+    // The obstacle cell the pair was taken from must still be mapped.
+    if (!is_blocked(grid, m.p - m.v * grid.resolution())) continue;
+    for (int i = kBsplineDegree; i <= last; ++i) {
+      if ((q.col(i) - m.p).squaredNorm() > r2) continue;
+      if ((q.col(i) - m.p).dot(m.v) >= dist0) continue;
+      pairs[i].push_back(m);
+    }
+  }
+}
+
 ReboundResult ReboundOptimizer::optimize(UniformBspline& spline, const ReboundProblem& problem) {
   ReboundResult res;
   const OccupancyGrid& grid = *problem.grid;
@@ -115,6 +134,7 @@ ReboundResult ReboundOptimizer::optimize(UniformBspline& spline, const ReboundPr
     res.status = ReboundStatus::GuideFailed;
     return res;
   }
+  if (params_.pair_memory) recall_pairs(q, grid, last, pairs);
   CostTerms terms;
   terms.ts = ts;
   terms.start_time = t0;
@@ -185,8 +205,20 @@ ReboundResult ReboundOptimizer::optimize(UniformBspline& spline, const ReboundPr
     res.evaluations += r.evaluations;
     spline = UniformBspline(qr, rt.ts, t0);
   }
-  if (res.reallocations > 0 && spline_collides(spline, grid))
+  if (res.reallocations > 0 && spline_collides(spline, grid)) {
     res.status = ReboundStatus::CollisionAfterRefine;
+    return res;
+  }
+  if (params_.pair_memory) {
+    memory_.clear();
+    for (const auto& ps : pairs)
+      for (const AnchorPair& ap : ps) {
+        const bool dup = std::any_of(memory_.begin(), memory_.end(), [&](const AnchorPair& m) {
+          return (m.p - ap.p).squaredNorm() < 1e-12 && (m.v - ap.v).squaredNorm() < 1e-12;
+        });
+        if (!dup) memory_.push_back(ap);
+      }
+  }
   return res;
 }
 

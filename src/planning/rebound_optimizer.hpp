@@ -31,6 +31,13 @@ struct ReboundParams {
   int max_reallocations = 3;          // time-reallocation + refine rounds per plan
   double realloc_tolerance = 0.05;    // relative excess over v_max/a_max that triggers reallocation
   double collision_sample_step = 0.05;  // m between samples of the back-end's collision check
+  // Anchor-pair memory (our addition, not in the released EGO): a replan
+  // starts from the previous trajectory, which no longer collides, so it
+  // gets no pairs and smoothing erodes the clearance plan after plan. With
+  // memory, the pairs of the previous plan whose obstacle is still in the map
+  // also act on the new control points near them.
+  bool pair_memory = true;
+  double pair_memory_radius = 1.0;  // m, a remembered pair acts on control points this close to its p
   void describe(ParamTable& t);
 };
 
@@ -75,8 +82,13 @@ class ReboundOptimizer {
   const ReboundParams& params() const { return params_; }
 
  private:
+  /// Adds the remembered pairs that still hold to the free control points near them.
+  void recall_pairs(const ControlPoints& q, const OccupancyGrid& grid, int last,
+                    AnchorPairs& pairs) const;
+
   ReboundParams params_;
   AnchorPairBuilder anchors_;
+  std::vector<AnchorPair> memory_;  // the pairs of the last successful plan
 };
 
 /// Replaces Q_0..Q_2 so that the spline starts exactly at (p, v, a): a least-

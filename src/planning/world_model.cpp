@@ -10,6 +10,10 @@ namespace ranav {
 WorldModelParams::WorldModelParams() {
   map.mode = "ego";
   tracker.occlusion.enabled = true;
+  // A small object's Gaussian (sigma = its half-extent) ends within a
+  // person's step; twice the half-extent lets the R-A* path, the eq. 13
+  // shift and Jr's active set reach about 1 m beyond a standing person.
+  risk.sigma_factor = 2.0;
 }
 
 void WorldModelParams::describe_occupancy(ParamTable& t) {
@@ -93,10 +97,11 @@ RiskSnapshot WorldModel::risk_snapshot(const Vec2& a, const Vec2& b) const {
   snap.risk = RiskGridMap(w, h, g.resolution(), origin, rp);
   for (const PerceivedObject& o : objects()) {
     snap.risk.add_source(risk_source_of(o));
-    if (o.type == PerceivedType::II_Moving) {
-      snap.dynamic.push_back({o.position, o.velocity});
+    if (o.type == PerceivedType::II_Moving) snap.dynamic.push_back({o.position, o.velocity});
+    // Jr keeps the trajectory away from every object that moves or may start
+    // moving: Type II at its predicted positions, Type III where it stands.
+    if (o.type != PerceivedType::I_Static)
       snap.predicted.objects.push_back({o.position, o.velocity, o.last_seen, o.radius});
-    }
   }
   if (tracker_) {
     for (const OcclusionCorner& c : tracker_->occlusion_corners()) {

@@ -38,7 +38,7 @@ struct RiskSnapshot {
   OccupancyGrid occupancy;                      // the crop, same geometry as `risk`
   RiskGridMap risk;
   std::vector<DynamicObstacleState> dynamic;    // Type II objects for R-A*'s G term
-  PredictedObjects predicted;                   // Type II objects for Jr (active set empty)
+  PredictedObjects predicted;                   // Type II and III objects for Jr (active set empty)
 };
 
 /// The planner's world, updated from each scan.
