@@ -35,3 +35,26 @@ TEST_CASE("dstar and astar fly the same static scene the same way", "[dstar][gri
   CHECK(d.flight_s == Approx(a.flight_s).epsilon(0.05));
   CHECK(d.path_length_m == Approx(a.path_length_m).epsilon(0.05));
 }
+
+#include "scenario/scenario_io.hpp"
+
+TEST_CASE("planning time of astar and dstar on the scenes with people (hidden: run with [.timing])",
+          "[.timing][grid_planner]") {
+  for (const std::string file : {"scene1_urban.json", "sample_walkers.json"}) {
+    const Scenario s = load_scenario_file(std::string(RANAV_SOURCE_DIR) + "/scenarios/" + file);
+    for (const std::string planner : {"astar", "dstar"}) {
+      std::vector<double> ms, first;
+      std::string outcomes;
+      for (int trial = 0; trial < 10; ++trial) {
+        const TrialRecord r = run_trial(s, planner, trial, TrialOptions{});
+        ms.insert(ms.end(), r.plan_ms_samples.begin(), r.plan_ms_samples.end());
+        if (!r.plan_ms_samples.empty()) first.push_back(r.plan_ms_samples.front());
+        outcomes += std::string(to_string(r.outcome)).substr(0, 1);
+        if (r.outcome != Outcome::Success) WARN(describe_record(r) << " " << r.collided_with);
+      }
+      WARN(file << " " << planner << ": outcomes " << outcomes << ", " << ms.size() << " calls, plan_ms p50 "
+                << percentile(ms, 50) << " p99 " << percentile(ms, 99) << " max " << percentile(ms, 100)
+                << "; first call p50 " << percentile(first, 50) << " max " << percentile(first, 100));
+    }
+  }
+}
