@@ -81,6 +81,9 @@ ranav_module(sim         src/sim         DEPS ranav_world ranav_sensing ranav_pl
 ranav_module(render      render          DEPS ranav_sim ${OpenCV_LIBS} PkgConfig::OSMESA)
 ranav_module(app         src/app         DEPS ranav_sim ranav_render ranav_metrics ranav_pathbench CLI11::CLI11)
 
+# CLI11 and nlohmann/json are header-only and dominate the app's compile time.
+target_precompile_headers(ranav_app PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp>)
+
 add_executable(ranav src/main.cpp)
 target_link_libraries(ranav PRIVATE ranav_app)
 

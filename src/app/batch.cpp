@@ -161,7 +161,8 @@ BatchResult run_batch(const std::vector<ScenarioVariant>& variants,
     nlohmann::json per = nlohmann::json::array();
     for (const auto& v : variants) {
       nlohmann::json params = find_planner(p).defaults();
-      for (auto& [k, val] : planner_params(v.scenario, p).items()) params[k] = val;
+      const nlohmann::json overrides = planner_params(v.scenario, p);
+      for (auto it = overrides.begin(); it != overrides.end(); ++it) params[it.key()] = it.value();
       per.push_back(params);
     }
     config["planners"][p] = per;
