@@ -20,7 +20,11 @@ constexpr int kSides = 20;
 /// Path points closer than this (m) are merged before a tube is built.
 constexpr double kTubeStepM = 0.1;
 /// Ambient and diffuse intensity of the one light.
-constexpr float kAmbient = 0.38f, kDiffuse = 0.72f;
+constexpr float kAmbient = 0.5f, kDiffuse = 0.55f, kFill = 0.25f;
+/// Overview: tube radius at least this share of the scene diagonal.
+constexpr double kOverviewMarkerShare = 0.002;
+/// Overview: the robot drawn at most this many times its size.
+constexpr double kOverviewRobotScale = 3.0;
 /// Near clipping plane (m).
 constexpr double kNear = 0.1;
 
@@ -233,7 +237,7 @@ cv::Mat render_3d(GlContext& ctx, const std::vector<const TrialTrace*>& traces, 
     const Vec2 c = 0.5 * (lo + hi);
     const Vec3 target(c.x(), c.y(), 0.0);
     const Vec3 dir = Vec3(-0.15, -0.75, 0.65).normalized();
-    look_at(target + 0.95 * diag * dir, target, Vec3(0, 0, 1));
+    look_at(target + 0.72 * diag * dir, target, Vec3(0, 0, 1));
   } else {
     const Vec2 hd = heading_of(tr, frame);
     const Vec3 p(f.robot.p.x(), f.robot.p.y(), sc.robot.altitude);
@@ -257,6 +261,14 @@ cv::Mat render_3d(GlContext& ctx, const std::vector<const TrialTrace*>& traces, 
   glLightfv(GL_LIGHT0, GL_DIFFUSE, diffuse);
   glLightfv(GL_LIGHT0, GL_SPECULAR, none);
   glLightModelfv(GL_LIGHT_MODEL_AMBIENT, none);
+  // A weak fill light from the opposite side, so that faces turned away from the sun are not black.
+  const GLfloat fill_dir[] = {-0.5f, 0.6f, 0.3f, 0.0f};
+  const GLfloat fill[] = {kFill, kFill, kFill, 1.0f};
+  glEnable(GL_LIGHT1);
+  glLightfv(GL_LIGHT1, GL_POSITION, fill_dir);
+  glLightfv(GL_LIGHT1, GL_AMBIENT, none);
+  glLightfv(GL_LIGHT1, GL_DIFFUSE, fill);
+  glLightfv(GL_LIGHT1, GL_SPECULAR, none);
   glShadeModel(GL_SMOOTH);
 
   draw_ground(sc);
@@ -272,21 +284,26 @@ cv::Mat render_3d(GlContext& ctx, const std::vector<const TrialTrace*>& traces, 
     draw_obstacle(o, offset);
   }
   const double z = sc.robot.altitude;
+  // Seen from afar, the tubes and the robot are widened so that they stay visible.
+  const double widen = camera == Camera3D::Overview ? std::max(1.0, kOverviewMarkerShare * diag / params.tube_radius_m) : 1.0;
+  const double tube_r = params.tube_radius_m * widen;
   if (f.plan >= 0) {
     gl_colour(colour::kPlanned);
-    tube(tr.plans[static_cast<size_t>(f.plan)].points, z, 0.5 * params.tube_radius_m);
+    tube(tr.plans[static_cast<size_t>(f.plan)].points, z, 0.5 * tube_r);
   }
   for (size_t k = 0; k < traces.size(); ++k) {
     const TrialTrace& t = *traces[k];
     const size_t upto = std::min(t.path.size(), static_cast<size_t>(f.step) + 1);
     gl_colour(traces.size() == 1 ? colour::kExecuted : planner_bgr(k));
-    tube(std::vector<Vec2>(t.path.begin(), t.path.begin() + static_cast<long>(upto)), z, params.tube_radius_m);
+    tube(std::vector<Vec2>(t.path.begin(), t.path.begin() + static_cast<long>(upto)), z, tube_r);
     if (auto hit = t.collision_point(); hit && upto == t.path.size()) {
       gl_colour(colour::kCollision);
       sphere(Vec3(hit->x(), hit->y(), z), 0.35);
     }
   }
-  draw_robot(f.robot, sc.robot);
+  RobotSpec shown = sc.robot;
+  shown.radius *= std::min(widen, kOverviewRobotScale);
+  draw_robot(f.robot, shown);
   return ctx.read_bgr();
 }
 

@@ -19,6 +19,8 @@ constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 constexpr double kRiskFloor = 0.02;
 /// Largest opacity of the heat map over the white ground.
 constexpr double kRiskAlpha = 0.75;
+/// The heat colours saturate at this percentile of the risk values shown.
+constexpr double kRiskScalePercentile = 0.9;
 
 const cv::Scalar kWhite(255, 255, 255), kBlack(0, 0, 0), kGridMinor(238, 238, 238), kGridMajor(215, 215, 215);
 
@@ -129,26 +131,36 @@ void draw_risk(Canvas& c, const std::vector<PerceivedObject>& objects, const Ren
   double rmax = 0.0;
   for (size_t i = 0; i < map.samples().size(); ++i) rmax = std::max(rmax, map.sample(i).risk);
   if (!(rmax > 0.0)) return;
+  // Colours scaled to a high percentile rather than the peak, so that one
+  // sharp source does not wash out the rest of the field.
+  std::vector<float> nonzero;
+  for (size_t i = 0; i < map.samples().size(); ++i)
+    if (map.sample(i).risk > kRiskFloor * rmax) nonzero.push_back(static_cast<float>(map.sample(i).risk));
+  if (nonzero.empty()) return;
+  std::sort(nonzero.begin(), nonzero.end());
+  const double scale = nonzero[static_cast<size_t>(kRiskScalePercentile * (nonzero.size() - 1))];
+  // The raster (row 0 = lowest y) flipped to image rows and resized to the map's pixels.
+  cv::Mat cells(map.height(), map.width(), CV_32FC1);
+  for (int y = 0; y < map.height(); ++y)
+    for (int x = 0; x < map.width(); ++x)
+      cells.at<float>(map.height() - 1 - y, x) = static_cast<float>(map.risk(Cell{x, y}) / scale);
   const cv::Point p0 = v.to_px(Vec2(v.lo.x(), v.hi.y())), p1 = v.to_px(Vec2(v.hi.x(), v.lo.y()));
-  cv::Mat value(p1.y - p0.y, p1.x - p0.x, CV_8UC1);
-  cv::Mat alpha(value.size(), CV_32FC1);
-  for (int r = 0; r < value.rows; ++r)
-    for (int col = 0; col < value.cols; ++col) {
-      const Vec2 w(v.lo.x() + (col + 0.5) / v.px_per_m, v.hi.y() - (r + 0.5) / v.px_per_m);
-      const double q = std::clamp(map.risk_at(w) / rmax, 0.0, 1.0);
-      value.at<uint8_t>(r, col) = static_cast<uint8_t>(std::lround(255.0 * q));
-      alpha.at<float>(r, col) = q < kRiskFloor ? 0.0f : static_cast<float>(kRiskAlpha * std::sqrt(q));
-    }
-  cv::Mat heat;
-  cv::applyColorMap(value, heat, cv::COLORMAP_JET);
-  cv::Mat roi = c.img()(cv::Rect(p0, value.size()));
+  const cv::Point2d c0 = v.to_px_d(map.origin() + Vec2(0, map.height() * map.resolution()));
+  const double f = v.px_per_m * map.resolution();
+  // Cell centres land on pixel centres: an affine warp from cells to the map area.
+  cv::Mat warp = (cv::Mat_<double>(2, 3) << f, 0, c0.x - p0.x + 0.5 * f - 0.5, 0, f, c0.y - p0.y + 0.5 * f - 0.5);
+  cv::Mat q;
+  cv::warpAffine(cells, q, warp, cv::Size(p1.x - p0.x, p1.y - p0.y), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+  cv::Mat roi = c.img()(cv::Rect(p0, q.size()));
   for (int r = 0; r < roi.rows; ++r)
     for (int col = 0; col < roi.cols; ++col) {
-      const float a = alpha.at<float>(r, col);
-      if (a <= 0.0f) continue;
+      const double u = std::clamp(static_cast<double>(q.at<float>(r, col)), 0.0, 1.0);
+      if (u * scale < kRiskFloor * rmax) continue;
+      // White -> yellow -> red ramp, opacity growing with the risk.
+      const cv::Scalar h(0, 255 * (1.0 - u) * 0.9 + 20, 235);
+      const double a = kRiskAlpha * std::sqrt(u);
       cv::Vec3b& d = roi.at<cv::Vec3b>(r, col);
-      const cv::Vec3b& h = heat.at<cv::Vec3b>(r, col);
-      for (int k = 0; k < 3; ++k) d[k] = static_cast<uint8_t>(std::lround(d[k] * (1.0f - a) + h[k] * a));
+      for (int k = 0; k < 3; ++k) d[k] = static_cast<uint8_t>(std::lround(d[k] * (1.0 - a) + h[k] * a));
     }
   if (!params.show_gradient) return;
   const double step = params.gradient_every_m;
@@ -167,7 +179,7 @@ void draw_risk(Canvas& c, const std::vector<PerceivedObject>& objects, const Ren
     // Arrows along -grad R (the direction of descent), length by |grad R| relative to the largest.
     const double len = 0.8 * step * std::sqrt(g.norm() / gmax);
     if (g.norm() <= 0.0) continue;
-    c.arrow(p, p - g.normalized() * len, cv::Scalar(255, 255, 255), 1);
+    c.arrow(p, p - g.normalized() * len, cv::Scalar(60, 60, 60), 1);
   }
 }
 
@@ -374,7 +386,7 @@ cv::Mat render_top_down_frame(const TrialTrace& trace, size_t frame, const Rende
   legend.push_back({LegendItem::Dashed, colour::kPlanned, "tracked trajectory"});
   legend.push_back({LegendItem::Line, colour::kExecuted, "executed path"});
   legend.push_back({LegendItem::Fill, colour::kRobot, "robot"});
-  if (params.show_risk) legend.push_back({LegendItem::Fill, cv::Scalar(0, 0, 200), "risk (heat, -grad R)"});
+  if (params.show_risk) legend.push_back({LegendItem::Fill, cv::Scalar(0, 90, 235), "risk (heat), -grad R"});
   if (trace.collision_point()) legend.push_back({LegendItem::Cross, colour::kCollision, "collision"});
   draw_legend(c, legend);
   return c.img();

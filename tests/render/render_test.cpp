@@ -129,7 +129,7 @@ TEST_CASE("3-D view of a known scene: sky, ground and a lit building where the c
   p.width_3d = 320;
   p.height_3d = 200;
   // A vehicle-coloured (blue) block straight ahead of the robot, which looks along +x.
-  const TrialTrace t = known_trace(SemanticClass::Vehicle, Vec2(9, 0), Vec2(1.5, 4), 3);
+  const TrialTrace t = known_trace(SemanticClass::Vehicle, Vec2(6, 0), Vec2(1, 4), 4);
   const cv::Mat img = render_3d({&t}, 0, Camera3D::Chase, p);
   REQUIRE(img.size() == cv::Size(320, 200));
   const cv::Vec3b centre = img.at<cv::Vec3b>(100, 160);
