@@ -217,8 +217,9 @@ void draw_start_goal(Canvas& c, const Scenario& sc) {
   const Vec2 s = sc.robot.start, g = sc.robot.goal;
   const double h = 0.25;
   c.fill_polygon({s + Vec2(-h, -h), s + Vec2(h, -h), s + Vec2(h, h), s + Vec2(-h, h)}, colour::kStart, kBlack, 1);
-  c.circle(g, sc.trials.goal_tolerance, colour::kGoal, 2);
-  c.cross(g, 6, colour::kGoal, 2);
+  // The goal as a filled disc of the success radius (the collision marker is a cross).
+  c.circle(g, std::max(sc.trials.goal_tolerance, 0.15), lighter(colour::kGoal, 0.5), cv::FILLED);
+  c.circle(g, std::max(sc.trials.goal_tolerance, 0.15), colour::kGoal, 2);
 }
 
 void draw_robot(Canvas& c, const RobotState& r, double radius) {
@@ -296,7 +297,8 @@ void draw_legend(Canvas& c, const std::vector<LegendItem>& items) {
 
 /// Legend rows of the classes present in the scenario, in enum order.
 std::vector<LegendItem> class_legend(const Scenario& sc) {
-  std::vector<LegendItem> items;
+  std::vector<LegendItem> items{{LegendItem::Fill, colour::kStart, "start"},
+                                {LegendItem::Fill, lighter(colour::kGoal, 0.5), "goal"}};
   for (SemanticClass k : {SemanticClass::Building, SemanticClass::Wall, SemanticClass::Tree, SemanticClass::Vehicle,
                           SemanticClass::Person, SemanticClass::Unknown}) {
     const bool present =
