@@ -62,8 +62,15 @@ std::string row_label(const SummaryRow& r) {
 }  // namespace
 
 cv::Mat chart_success_rates(const std::vector<SummaryRow>& rows, const RenderParams& params) {
-  cv::Mat img(params.chart_height, params.chart_width, CV_8UC3, kWhite);
-  const int x0 = kLeft, x1 = img.cols - kRight, y0 = kTop, y1 = img.rows - kBottom;
+  // The bottom margin grows with the longest (rotated) label, up to half the height.
+  int longest = 0;
+  for (const auto& r : rows) {
+    int base = 0;
+    longest = std::max(longest, cv::getTextSize(row_label(r) + " n=" + std::to_string(r.trials), kFont, 0.42, 1, &base).width);
+  }
+  const int bottom = std::clamp(longest + 16, kBottom, params.chart_height / 2);
+  cv::Mat img(params.chart_height + bottom - kBottom, params.chart_width, CV_8UC3, kWhite);
+  const int x0 = kLeft, x1 = img.cols - kRight, y0 = kTop, y1 = img.rows - bottom;
   text(img, "Success rate with Wilson 95 % interval", cv::Point(kLeft, 25), 0.6);
   for (int k = 0; k <= 10; ++k) {
     const int y = y1 - (y1 - y0) * k / 10;
@@ -87,8 +94,8 @@ cv::Mat chart_success_rates(const std::vector<SummaryRow>& rows, const RenderPar
     cv::line(img, cv::Point(cx, lo), cv::Point(cx, hi), kBlack, 2, cv::LINE_AA);
     cv::line(img, cv::Point(cx - cap, lo), cv::Point(cx + cap, lo), kBlack, 2, cv::LINE_AA);
     cv::line(img, cv::Point(cx - cap, hi), cv::Point(cx + cap, hi), kBlack, 2, cv::LINE_AA);
-    text_c(img, fmt("%.2f", r.success_rate) + " n=" + std::to_string(r.trials), cx, std::max(y0 - 4, hi - 6), 0.38);
-    x_label(img, row_label(r), cx, y1, static_cast<int>(slot));
+    text_c(img, fmt("%.2f", r.success_rate), cx, std::max(y0 - 4, hi - 6), 0.38);
+    x_label(img, row_label(r) + " n=" + std::to_string(r.trials), cx, y1, static_cast<int>(slot));
   }
   return img;
 }
