@@ -17,7 +17,9 @@ std::string num(double x, int digits = 4) {
   if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", digits, x);
-  return buf;
+  std::string t = buf;
+  if (t[0] == '-' && t.find_first_not_of("-0.") == std::string::npos) t.erase(0, 1);  // no "-0.0"
+  return t;
 }
 
 int planner_slot(const std::vector<std::string>& names, const std::string& n) {
@@ -257,6 +259,21 @@ std::string report_markdown(PathBenchRun& run, const std::vector<PlannerSummary>
     << ". Collision rates: R-A* " << num(100.0 * dr->collision_rate, 1) << " %, integrated "
     << num(100.0 * di->collision_rate, 1) << " %, A* " << num(100.0 * da->collision_rate, 1) << " %, D* Lite "
     << num(100.0 * dd->collision_rate, 1) << " %.\n";
+  int same_as_astar = 0, compared = 0;
+  {
+    const int r = planner_slot(pathbench_static_planners(), "rastar");
+    const int a = planner_slot(pathbench_static_planners(), "astar");
+    for (const MapRecord& m : run.records) {
+      if (!m.statics[r].reached || !m.statics[a].reached) continue;
+      ++compared;
+      if (m.statics[r].cells == m.statics[a].cells) ++same_as_astar;
+    }
+  }
+  o << "- **How often R-A* changes the path.** In the static environment R-A* (paper mode) returns exactly A*'s "
+       "path on " << same_as_astar << " of " << compared << " maps. In paper mode the risk enters f at the node "
+       "only (errata item 7), not g: it reorders expansions but a path's cost is still its length, so a detour "
+       "is taken only where it costs little; the integrated mode, which charges risk along every edge, detours "
+       "more often and further.\n";
   const bool longer = sr->length_ratio.mean > 1.0;
   const bool farther = sr->min_dist.mean > sa->min_dist.mean;
   const bool safer = dr->collision_rate < da->collision_rate;
@@ -274,7 +291,11 @@ std::string report_markdown(PathBenchRun& run, const std::vector<PlannerSummary>
        "approaches\"; the agent replans every step with the block's current cells, so a collision means the "
        "block moved onto the agent's cell, which no planner here predicts except through R-A*'s risk. "
        "Our D* Lite plans on exactly A*'s graph, so its paths have A*'s optimal length whenever the two see the "
-       "same world; the paper's D* being longer than A* is not expected from an optimal incremental planner.\n\n";
+       "same world; the paper's D* being longer than A* is not expected from an optimal incremental planner. "
+       "With k1 = " << num(run.config.risk.k1, 2) << " and the block speed |v| = "
+    << num(std::hypot(bp.velocity_x, bp.velocity_y), 2) << " cells/step, the dynamic risk is exp(2 k1 |v|) = "
+    << num(std::exp(2.0 * run.config.risk.k1 * std::hypot(bp.velocity_x, bp.velocity_y)), 2)
+    << " times higher in front of a moving block than behind it (figure `risk_moving_2x2.png`).\n\n";
 
   // ---- setup -------------------------------------------------------------------
   o << "## Setup\n\n";
