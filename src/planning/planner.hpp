@@ -10,6 +10,7 @@
 
 #include "common/geometry.hpp"
 #include "common/params.hpp"
+#include "perception/perception.hpp"
 #include "common/rng.hpp"
 #include "sensing/scan.hpp"
 #include "trajectory/trajectory.hpp"
@@ -67,6 +68,9 @@ class Planner {
   /// Planning calls per simulated second.
   virtual double rate_hz() const = 0;
   virtual PlanResult plan(const PlannerInput& in) = 0;
+  /// The planner's perception, if it keeps one, so that the trial loop can
+  /// measure it against the truth (never the other way round).
+  virtual const Perception* perception() const { return nullptr; }
 };
 
 /// Creates planners by name with their parameters.

@@ -11,6 +11,7 @@
 #include "common/error.hpp"
 #include "common/rng.hpp"
 #include "control/point_mass.hpp"
+#include "perception/perception_measure.hpp"
 #include "scenario/randomize.hpp"
 #include "sensing/lidar2d.hpp"
 #include "sim/planner_registry.hpp"
@@ -85,6 +86,8 @@ class TrialRun {
   RobotState state() const;
   bool end(Outcome o, std::string message = {});
   void plan(const RobotState& st);
+  /// Compares the planner's perceived objects with the world's, once per scan.
+  void measure_perception();
   Vec2 command(const RobotState& st);
 
   const Scenario& s_;
@@ -104,6 +107,8 @@ class TrialRun {
   double path_length_ = 0.0;
   double min_clearance_ = std::numeric_limits<double>::infinity();
   std::vector<double> plan_ms_;
+  PerceptionMeasure perception_measure_;
+  double measured_scan_t_ = -1.0;
   bool ended_ = false;
 };
 
@@ -134,6 +139,7 @@ void TrialRun::plan(const RobotState& st) {
   PlanResult r = planner_->plan(in);
   plan_ms_.push_back((thread_cpu_seconds() - cpu0) * 1e3);
   ++rec_.plan_calls;
+  measure_perception();
   switch (r.status) {
     case PlanResult::Status::Ok:
       if (r.trajectory) {
@@ -147,6 +153,24 @@ void TrialRun::plan(const RobotState& st) {
       end(Outcome::Failure, "planner: infeasible" + (r.message.empty() ? "" : ": " + r.message));
       break;
   }
+}
+
+void TrialRun::measure_perception() {
+  const Perception* perception = planner_->perception();
+  if (!perception || !scan_ || scan_->t <= measured_scan_t_) return;
+  measured_scan_t_ = scan_->t;
+  std::vector<TruthObject> truth;
+  const auto& states = world_.obstacle_states();
+  for (size_t i = 0; i < states.size(); ++i) {
+    TruthObject o;
+    o.id = static_cast<int>(i);
+    o.cls = s_.obstacles[i].cls;
+    o.p = states[i].p;
+    o.v = states[i].v;
+    o.moving = states[i].v.norm() > 0.0;
+    truth.push_back(o);
+  }
+  perception_measure_.add_frame(scan_->t, truth, perception->objects());
 }
 
 Vec2 TrialRun::command(const RobotState& st) {
@@ -233,6 +257,7 @@ void TrialRun::summarise() {
   rec_.min_clearance_m = std::clamp(min_clearance_, 0.0, cap);
   rec_.trajectory_hash = hash_.hex();
   rec_.plan_ms_samples = plan_ms_;
+  if (planner_->perception()) rec_.extra["perception"] = perception_measure_.summary().to_json();
   if (!plan_ms_.empty()) {
     rec_.plan_ms_mean = std::accumulate(plan_ms_.begin(), plan_ms_.end(), 0.0) / static_cast<double>(plan_ms_.size());
     rec_.plan_ms_p50 = percentile(plan_ms_, 50);
