@@ -266,11 +266,12 @@ std::string report_markdown(PathBenchRun& run, const std::vector<PlannerSummary>
     for (const MapRecord& m : run.records) {
       if (!m.statics[r].reached || !m.statics[a].reached) continue;
       ++compared;
-      if (m.statics[r].cells == m.statics[a].cells) ++same_as_astar;
+      // Compared by length: equally short paths with different cells are common.
+      if (m.statics[r].length <= m.statics[a].length * (1.0 + 1e-9)) ++same_as_astar;
     }
   }
-  o << "- **How often R-A* changes the path.** In the static environment R-A* (paper mode) returns exactly A*'s "
-       "path on " << same_as_astar << " of " << compared << " maps. In paper mode the risk enters f at the node "
+  o << "- **How often R-A* changes the path.** In the static environment R-A* (paper mode) returns a path as "
+       "short as A*'s (an optimal one) on " << same_as_astar << " of " << compared << " maps. In paper mode the risk enters f at the node "
        "only (errata item 7), not g: it reorders expansions but a path's cost is still its length, so a detour "
        "is taken only where it costs little; the integrated mode, which charges risk along every edge, detours "
        "more often and further.\n";
