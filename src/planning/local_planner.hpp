@@ -76,6 +76,7 @@ class LocalPlanner : public Planner {
   /// The local target on the straight start-goal line, `planning_horizon` from p.
   Vec2 local_target(const Vec2& p) const;
   const WorldModel* world() const { return world_.get(); }
+  const Perception* perception() const override { return world_ ? world_->perception() : nullptr; }
 
  private:
   /// Front end + back-end from `start` at time t; stores the result in traj_.

@@ -53,6 +53,8 @@ class WorldModel {
   const OccupancyGrid& occupancy() const { return map_.grid(); }
   const LocalOccupancyMap& map() const { return map_; }
   bool semantic() const { return tracker_ != nullptr; }
+  /// The tracker behind the perceived objects (null without the semantic part).
+  const Perception* perception() const { return tracker_.get(); }
   /// Perceived objects (empty without the semantic part).
   const std::vector<PerceivedObject>& objects() const;
   /// Rasterises the risk over the box around `a` and `b` (plus the margin).
