@@ -14,6 +14,7 @@
 
 #include "app/provenance.hpp"
 #include "common/error.hpp"
+#include "metrics/failure_analysis.hpp"
 #include "metrics/results_io.hpp"
 #include "sim/planner_registry.hpp"
 #include "sim/trial.hpp"
@@ -123,6 +124,8 @@ std::vector<SummaryRow> write_results(const std::string& out_dir, std::vector<Tr
   std::vector<SummaryRow> rows = summarize(records);
   write_file_atomic((fs::path(out_dir) / "summary.csv").string(), summary_csv(rows));
   write_file_atomic((fs::path(out_dir) / "table.md").string(), summary_markdown_table(rows));
+  write_file_atomic((fs::path(out_dir) / "failure_analysis.md").string(),
+                    failure_analysis_markdown(analyse_failures(records)));
   return rows;
 }
 
