@@ -143,6 +143,7 @@ endif()
 # ---- micro-benchmarks (Google Benchmark, optional) -----------------------------
 file(GLOB RANAV_BENCH_SRCS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/bench/*.cpp)
 if(benchmark_FOUND AND RANAV_BENCH_SRCS)
-  add_executable(ranav_microbench ${RANAV_BENCH_SRCS})
+  # Not part of `all`: build with `cmake --build build --target ranav_microbench`.
+  add_executable(ranav_microbench EXCLUDE_FROM_ALL ${RANAV_BENCH_SRCS})
   target_link_libraries(ranav_microbench PRIVATE ranav_sim benchmark::benchmark benchmark::benchmark_main)
 endif()
