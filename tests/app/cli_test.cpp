@@ -25,7 +25,7 @@ fs::path scratch(const std::string& name) {
   return p;
 }
 
-RunResult ranav(const std::string& args) {
+RunResult run_ranav(const std::string& args) {
   const fs::path log = fs::temp_directory_path() / "ranav_cli_test_output.txt";
   const std::string cmd = std::string("cd ") + RANAV_SOURCE_DIR + " && " + RANAV_BINARY + " " +
                           args + " > " + log.string() + " 2>&1";
@@ -57,7 +57,7 @@ const char* kSample = "scenarios/sample_standing_person.json";
 
 TEST_CASE("ranav run writes the records, summary, table and provenance") {
   const fs::path dir = scratch("run");
-  const RunResult r = ranav(std::string("run ") + kSample + " --planner straight --trials 3 --out " + dir.string());
+  const RunResult r = run_ranav(std::string("run ") + kSample + " --planner straight --trials 3 --out " + dir.string());
   INFO(r.out);
   REQUIRE(r.code == 0);
   CHECK(r.out.find("straight") != std::string::npos);
@@ -73,8 +73,8 @@ TEST_CASE("records are identical for --jobs 1 and --jobs 2") {
   const fs::path a = scratch("jobs1"), b = scratch("jobs2");
   const std::string common = std::string("bench --scenarios ") + kSample +
                              ",scenarios/sample_walkers.json --planners straight --trials 4 --out ";
-  REQUIRE(ranav(common + a.string() + " --jobs 1").code == 0);
-  REQUIRE(ranav(common + b.string() + " --jobs 2").code == 0);
+  REQUIRE(run_ranav(common + a.string() + " --jobs 1").code == 0);
+  REQUIRE(run_ranav(common + b.string() + " --jobs 2").code == 0);
   const std::string ra = deterministic_part(a / "trials.jsonl");
   CHECK(!ra.empty());
   CHECK(ra == deterministic_part(b / "trials.jsonl"));
@@ -83,11 +83,11 @@ TEST_CASE("records are identical for --jobs 1 and --jobs 2") {
 TEST_CASE("--resume keeps finished trials and runs each missing one once") {
   const fs::path dir = scratch("resume");
   const std::string base = std::string("run ") + kSample + " --planner straight --out " + dir.string();
-  REQUIRE(ranav(base + " --trials 2").code == 0);
+  REQUIRE(run_ranav(base + " --trials 2").code == 0);
   const auto first = read_trials_jsonl((dir / "trials.jsonl").string(), false);
   // Simulate a run killed while writing: a truncated line at the end.
   { std::ofstream(dir / "trials.jsonl", std::ios::app) << "{\"scenario\": \"trunc"; }
-  const RunResult r = ranav(base + " --trials 4 --resume");
+  const RunResult r = run_ranav(base + " --trials 4 --resume");
   INFO(r.out);
   REQUIRE(r.code == 0);
   const auto all = read_trials_jsonl((dir / "trials.jsonl").string(), false);
@@ -114,7 +114,7 @@ TEST_CASE("bad input exits with code 2 and a message naming the problem") {
   };
   std::ofstream(dir / "file") << "x";
   for (const auto& c : cases) {
-    const RunResult r = ranav(c.args);
+    const RunResult r = run_ranav(c.args);
     INFO(c.args << "\n" << r.out);
     CHECK(r.code == 2);
     CHECK(r.out.find(c.expect) != std::string::npos);
@@ -122,7 +122,7 @@ TEST_CASE("bad input exits with code 2 and a message naming the problem") {
 }
 
 TEST_CASE("ranav planners lists every planner with its parameters") {
-  const RunResult r = ranav("planners");
+  const RunResult r = run_ranav("planners");
   REQUIRE(r.code == 0);
   CHECK(r.out.find("straight") != std::string::npos);
 }
