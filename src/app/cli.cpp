@@ -1,9 +1,13 @@
 #include "app/cli.hpp"
 
+#include <algorithm>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "app/trial_args.hpp"
 #include "common/error.hpp"
+#include "common/params.hpp"
 
 namespace ranav {
 
@@ -22,6 +26,16 @@ int run_cli(int argc, char** argv) {
   register_regress(app, exit_code);
   register_pathbench(app, exit_code);
   register_render(app, exit_code);
+  if (argc > 1 && argv[1][0] != '-') {
+    std::vector<std::string> names;
+    for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());
+    if (std::find(names.begin(), names.end(), argv[1]) == names.end()) {
+      const std::string hint = did_you_mean(argv[1], names);
+      std::cerr << "ranav: unknown command '" << argv[1] << "'"
+                << (hint.empty() ? "" : " (did you mean '" + hint + "'?)") << "; see ranav --help\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -42,7 +42,7 @@ std::string deterministic_part(const fs::path& jsonl) {
   for (const auto& r : read_trials_jsonl(jsonl.string(), false)) {
     nlohmann::json j = to_json(r);
     for (auto it = j.begin(); it != j.end();) {
-      if (it.key().find("ms") != std::string::npos || it.key().find("wall") != std::string::npos)
+      if (it.key().find("_ms") != std::string::npos || it.key().find("wall") != std::string::npos)
         it = j.erase(it);
       else
         ++it;
@@ -80,7 +80,7 @@ TEST_CASE("records are identical for --jobs 1 and --jobs 2") {
   CHECK(ra == deterministic_part(b / "trials.jsonl"));
 }
 
-TEST_CASE("--resume keeps finished trials and runs each missing one once") {
+TEST_CASE("the --resume keeps finished trials and runs each missing one once") {
   const fs::path dir = scratch("resume");
   const std::string base = std::string("run ") + kSample + " --planner straight --out " + dir.string();
   REQUIRE(run_ranav(base + " --trials 2").code == 0);

@@ -33,7 +33,7 @@ std::string without_timings(const fs::path& jsonl) {
   for (const auto& r : read_trials_jsonl(jsonl.string(), false)) {
     nlohmann::json j = to_json(r);
     for (auto it = j.begin(); it != j.end();)
-      it = (it.key().find("ms") != std::string::npos || it.key().find("wall") != std::string::npos)
+      it = (it.key().find("_ms") != std::string::npos || it.key().find("wall") != std::string::npos)
                ? j.erase(it)
                : std::next(it);
     out += j.dump() + "\n";
@@ -84,7 +84,7 @@ TEST_CASE("a two-parameter sweep sharded three ways and merged equals the unshar
   CHECK(out.find("duplicate:") != std::string::npos);
 }
 
-TEST_CASE("--shard defaults from Slurm's array variables") {
+TEST_CASE("the --shard defaults from Slurm's array variables") {
   const fs::path d = fresh_dir("slurm");
   const std::string cmd = "SLURM_ARRAY_TASK_ID=1 SLURM_ARRAY_TASK_COUNT=2 SLURM_ARRAY_TASK_MIN=0 " +
                           std::string(RANAV_BINARY) +

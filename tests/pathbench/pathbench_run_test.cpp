@@ -67,7 +67,7 @@ TEST_CASE("the same seed gives byte-identical result files") {
   CHECK(maps_csv(a) != maps_csv(c));
 }
 
-TEST_CASE("--set reaches every section and rejects unknown keys with a suggestion") {
+TEST_CASE("the --set reaches every section and rejects unknown keys with a suggestion") {
   PathBenchConfig cfg;
   cfg.apply_sets({"pathbench.density=0.15", "rastar.lambda=2", "risk.k1=1", "pathbench.d_safe=3"});
   CHECK(cfg.bench.density == 0.15);

@@ -188,7 +188,7 @@ TEST_CASE("bad --set overrides are reported as the override's fault", "[scenario
   }
 }
 
-TEST_CASE("--set overrides are applied and validated like the file", "[scenario][set]") {
+TEST_CASE("the --set overrides are applied and validated like the file", "[scenario][set]") {
   const std::string f = kSource + "/scenarios/sample_standing_person.json";
   const Scenario s = load_scenario_file(
       f, {"robot.v_max=3", "robot.start=[1,0]", "sensor.range_noise=0", "trials.count=40",
