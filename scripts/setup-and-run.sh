@@ -6,5 +6,6 @@ cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/build.sh -DRANAV_BUILD_TESTS=OFF
 jobs=$(nproc 2>/dev/null || echo 2)
-scenarios=$(ls scenarios/sample_*.json | paste -sd, -)
-build/ranav bench --scenarios "$scenarios" --planners straight --jobs "$jobs" --out results/runs/samples
+scenarios=$(ls scenarios/sample_*.json scenarios/scene*.json | paste -sd, -)
+build/ranav bench --scenarios "$scenarios" --planners straight,astar,dstar,ego,ranav-rastar,ranav \
+  --trials 10 --jobs "$jobs" --out results/runs/shipped
