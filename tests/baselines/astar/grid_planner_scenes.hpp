@@ -10,84 +10,43 @@
 #include "scenario/scenario.hpp"
 #include "sim/trial.hpp"
 #include "sim/trial_observer.hpp"
+#include "tests/baselines/ego/unit_scenes.hpp"
 
 namespace ranav::test {
 
-/// Open ground from (0, 0) to (20, 0), no obstacles, 10 m 360 deg LiDAR.
-inline Scenario grid_open_ground(const std::string& name) {
-  Scenario s;
+// The scenes are the local planners' unit scenes, under their own names.
+inline Scenario renamed(Scenario s, const std::string& name) {
   s.name = name;
-  s.bounds_min = Vec2(-5, -12);
-  s.bounds_max = Vec2(25, 12);
-  s.robot.start = Vec2(0, 0);
-  s.robot.goal = Vec2(20, 0);
-  s.sensor.range = 10.0;
-  s.sensor.resolution_deg = 0.5;
-  s.trials.count = 1;
-  s.trials.timeout_s = 40.0;
   return s;
-}
-
-inline Obstacle grid_box(const std::string& id, SemanticClass cls, Vec2 center, Vec2 size) {
-  Obstacle o;
-  o.id = id;
-  o.cls = cls;
-  o.shape.kind = Shape::Kind::Box;
-  o.shape.center = center;
-  o.shape.half_extent = size / 2.0;
-  o.height = 3.0;
-  return o;
-}
-
-inline Obstacle grid_disc(const std::string& id, SemanticClass cls, Vec2 center, double radius) {
-  Obstacle o;
-  o.id = id;
-  o.cls = cls;
-  o.shape.kind = Shape::Kind::Circle;
-  o.shape.center = center;
-  o.shape.radius = radius;
-  o.height = 1.8;
-  return o;
 }
 
 /// A 6 m wall across the start-goal line.
-inline Scenario grid_wall_scene() {
-  Scenario s = grid_open_ground("grid_wall");
-  s.obstacles.push_back(grid_box("wall", SemanticClass::Wall, Vec2(10, 0), Vec2(0.4, 6.0)));
-  return s;
-}
+inline Scenario grid_wall_scene() { return renamed(wall_scene(), "grid_wall"); }
 
 /// Two walls leaving a 2 m gap centred 1.5 m beside the line.
-inline Scenario grid_gap_scene() {
-  Scenario s = grid_open_ground("grid_gap");
-  s.obstacles.push_back(grid_box("wall_north", SemanticClass::Wall, Vec2(10, 6.25), Vec2(0.4, 7.5)));
-  s.obstacles.push_back(grid_box("wall_south", SemanticClass::Wall, Vec2(10, -4.25), Vec2(0.4, 9.5)));
-  return s;
-}
+inline Scenario grid_gap_scene() { return renamed(gap_scene(), "grid_gap"); }
 
 /// A person of radius 0.3 m standing 0.2 m beside the line.
 inline Scenario grid_person_scene() {
-  Scenario s = grid_open_ground("grid_person");
-  s.obstacles.push_back(grid_disc("person", SemanticClass::Person, Vec2(10, 0.2), 0.3));
+  Scenario s = open_ground("grid_person");
+  s.obstacles.push_back(disc("person", SemanticClass::Person, Vec2(10, 0.2), 0.3));
   return s;
 }
 
 /// The goal inside a 6 x 6 m building.
 inline Scenario grid_goal_in_building_scene() {
-  Scenario s = grid_open_ground("grid_goal_in_building");
-  s.obstacles.push_back(grid_box("house", SemanticClass::Building, Vec2(20, 0), Vec2(6.0, 6.0)));
-  return s;
+  return renamed(goal_in_building_scene(), "grid_goal_in_building");
 }
 
 /// People: two standing near the line, three walking across it.
 inline Scenario grid_people_scene() {
-  Scenario s = grid_open_ground("grid_people");
-  s.obstacles.push_back(grid_disc("p_stand_1", SemanticClass::Person, Vec2(6, 0.3), 0.3));
-  s.obstacles.push_back(grid_disc("p_stand_2", SemanticClass::Person, Vec2(13, -0.4), 0.3));
+  Scenario s = open_ground("grid_people");
+  s.obstacles.push_back(disc("p_stand_1", SemanticClass::Person, Vec2(6, 0.3), 0.3));
+  s.obstacles.push_back(disc("p_stand_2", SemanticClass::Person, Vec2(13, -0.4), 0.3));
   const double xs[3] = {9.0, 15.0, 17.5};
   const double dirs[3] = {1.0, -1.0, 1.0};
   for (int i = 0; i < 3; ++i) {
-    Obstacle o = grid_disc("p_walk_" + std::to_string(i), SemanticClass::Person, Vec2(xs[i], -4.0 * dirs[i]), 0.3);
+    Obstacle o = disc("p_walk_" + std::to_string(i), SemanticClass::Person, Vec2(xs[i], -4.0 * dirs[i]), 0.3);
     o.behaviour.kind = Behaviour::Kind::Dynamic;
     o.behaviour.motion.waypoints = {Vec2(xs[i], 4.0 * dirs[i]), Vec2(xs[i], -4.0 * dirs[i])};
     o.behaviour.motion.speed = 0.8;
