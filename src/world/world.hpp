@@ -102,6 +102,9 @@ class World {
 
   /// The first obstacle on the segment from -> to (the robot and `skip_obstacle` ignored).
   RayHit ray_cast(const Vec2& from, const Vec2& to, int skip_obstacle = -1) const;
+  /// Every obstacle whose Box2D fixture the segment from -> to touches, in
+  /// ascending index (candidates for exact 3-D tests; may include grazes).
+  std::vector<int> ray_candidates(const Vec2& from, const Vec2& to) const;
   /// True when no obstacle other than `skip_obstacle` blocks the segment from -> to.
   bool line_of_sight(const Vec2& from, const Vec2& to, int skip_obstacle = -1) const;
 

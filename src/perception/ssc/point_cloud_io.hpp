@@ -32,7 +32,8 @@ PointCloud read_kitti_bin(const std::string& path);
 /// Reads a PCD (ascii or binary; binary_compressed is rejected). Throws
 /// InputError "FILE:LINE: ..." for a bad header, "FILE: point N (byte B): ..."
 /// for bad data; the declared point count is checked against the file size
-/// before anything is allocated.
+/// before anything is allocated. Points whose x, y or z is NaN (PCL's mark of
+/// an invalid point in organised clouds) are dropped.
 PointCloud read_pcd(const std::string& path);
 /// By extension: `.bin` -> KITTI, `.pcd` -> PCD; anything else is an InputError.
 PointCloud read_point_cloud(const std::string& path);
