@@ -79,7 +79,11 @@ ranav_module(ego         baselines/ego   DEPS ranav_planning)
 ranav_module(sim         src/sim         DEPS ranav_world ranav_sensing ranav_planning ranav_control ranav_metrics
                                               ranav_straight ranav_ego ranav_astar ranav_dstar Threads::Threads)
 ranav_module(render      render          DEPS ranav_sim ${OpenCV_LIBS} PkgConfig::OSMESA)
-ranav_module(app         src/app         DEPS ranav_sim ranav_render ranav_metrics ranav_pathbench CLI11::CLI11)
+ranav_module(completion  src/completion  DEPS ranav_perception ranav_metrics)
+# Private: torch's headers and flags stay inside src/completion (its public
+# header ssc_model.hpp has no torch), so nothing else recompiles with them.
+target_link_libraries(ranav_completion PRIVATE torch)
+ranav_module(app         src/app         DEPS ranav_sim ranav_render ranav_metrics ranav_pathbench ranav_completion CLI11::CLI11)
 
 # CLI11 and nlohmann/json are header-only and dominate the app's compile time.
 target_precompile_headers(ranav_app PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp>)
@@ -124,6 +128,7 @@ if(RANAV_BUILD_TESTS)
   ranav_tests(ego         tests/baselines/ego DEPS ranav_ego ranav_sim)
   ranav_tests(sim         tests/sim         DEPS ranav_sim)
   ranav_tests(render      tests/render      DEPS ranav_render)
+  ranav_tests(completion  tests/completion  DEPS ranav_completion torch)
   ranav_tests(app         tests/app         DEPS ranav_app)
   # The CI regression: the committed success counts of a reduced batch must
   # not change; `build/ranav regress --bless` re-blesses them.
