@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/resource_limits.hpp"
+
 namespace ranav {
 
 void GridPlannerParams::describe(ParamTable& t) {
@@ -10,7 +12,8 @@ void GridPlannerParams::describe(ParamTable& t) {
   t.add("resolution", resolution, "planning grid cell size (m)", 0.01, 5);
   t.add("map_margin_m", map_margin_m,
         "the fixed world-aligned grid covers the start-goal bounding box grown by this on every side (m)", 0, 1e4);
-  t.add("max_map_cells", max_map_cells, "largest planning grid, in cells (larger: input error)", 1, 2e9);
+  t.add("max_map_cells", max_map_cells, "largest planning grid, in cells (larger: input error)", 1,
+        static_cast<double>(kMaxGridCells));
   t.add("inflation_margin_m", inflation_margin_m, "the search keeps robot radius + this from obstacles (m)", 0, 10);
   t.add("check_margin_m", check_margin_m,
         "a trajectory collides within robot radius + this of an obstacle (m); <= inflation_margin_m", 0, 10);

@@ -36,12 +36,6 @@ std::vector<std::string> split_list(const std::string& s) {
   return out;
 }
 
-std::string record_key(const TrialRecord& r) {
-  auto it = r.extra.find("params");
-  const std::string params = it == r.extra.end() ? "{}" : it->dump();
-  return r.scenario + "\t" + r.planner + "\t" + params + "\t" + std::to_string(r.trial);
-}
-
 namespace {
 
 nlohmann::json planner_params(const Scenario& s, const std::string& planner) {

@@ -64,9 +64,6 @@ BatchResult run_batch(const std::vector<ScenarioVariant>& variants,
 /// Writes trials.jsonl, summary.csv and table.md for finished records.
 std::vector<SummaryRow> write_results(const std::string& out_dir, std::vector<TrialRecord>& records);
 
-/// The resume / merge key of a record: scenario, planner, params, trial.
-std::string record_key(const TrialRecord& r);
-
 /// Splits "a,b,c" into its non-empty parts.
 std::vector<std::string> split_list(const std::string& s);
 

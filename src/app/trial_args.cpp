@@ -6,6 +6,7 @@
 
 #include "common/error.hpp"
 #include "common/params.hpp"
+#include "common/resource_limits.hpp"
 #include "scenario/scenario_io.hpp"
 
 namespace ranav {
@@ -35,7 +36,7 @@ std::string joined_command_line() { return g_command_line; }
 void add_trial_options(CLI::App* cmd, TrialArgs& args, const std::string& default_out) {
   args.out = default_out;
   cmd->add_option("--trials", args.trials, "Trials per scenario x planner (default: the scenario's trials.count)")
-      ->check(CLI::Range(0, 1000000));
+      ->check(CLI::Range(0LL, kMaxTrials));
   cmd->add_option("--seed", args.seed, "Master seed; trial i depends only on (seed, scenario, i)")
       ->capture_default_str();
   cmd->add_option("--jobs,-j", args.jobs, "Worker threads (records are identical for any value)")
@@ -57,6 +58,9 @@ std::vector<ScenarioVariant> load_variants(const std::vector<std::string>& paths
   if (paths.empty()) throw InputError("no scenario given");
   const std::vector<nlohmann::json> psets =
       param_sets.empty() ? std::vector<nlohmann::json>{nlohmann::json::object()} : param_sets;
+  check_limit(static_cast<long double>(paths.size()) * psets.size(), kMaxVariants,
+              std::to_string(paths.size()) + " scenarios x " + std::to_string(psets.size()) + " --grid points",
+              "scenario variants");
   std::vector<ScenarioVariant> out;
   std::set<std::string> names;
   for (const auto& path : paths) {
@@ -86,6 +90,8 @@ std::vector<nlohmann::json> grid_product(const std::vector<std::string>& grids) 
     std::vector<nlohmann::json> values;
     for (const auto& v : split_list(g.substr(eq + 1))) values.push_back(parse_set_value(v));
     if (values.empty()) throw InputError("--grid " + g + ": no values");
+    check_limit(static_cast<long double>(product.size()) * values.size(), kMaxVariants,
+                "--grid: the product of the value counts up to " + key, "parameter sets");
     std::vector<nlohmann::json> next;
     for (const auto& base : product)
       for (const auto& v : values) {
@@ -117,9 +123,20 @@ std::pair<int, int> parse_shard(const std::string& text) {
   return {k, n};
 }
 
+void check_batch_size(const std::vector<ScenarioVariant>& variants, size_t planners, int trials) {
+  long double total = 0;
+  for (const auto& v : variants) total += static_cast<long double>(trials >= 0 ? trials : v.scenario.trials.count);
+  total *= planners;
+  check_limit(total, kMaxBatchTrials,
+              std::to_string(variants.size()) + " scenario variants x " + std::to_string(planners) +
+                  " planners x " + (trials >= 0 ? "--trials " + std::to_string(trials) : std::string("trials.count")),
+              "trials");
+}
+
 int run_and_report(const std::vector<ScenarioVariant>& variants,
                    const std::vector<std::string>& planners, const TrialArgs& args,
                    const nlohmann::json& describe) {
+  check_batch_size(variants, planners.size(), args.trials);
   BatchOptions opt;
   opt.trials = args.trials;
   opt.jobs = args.jobs;

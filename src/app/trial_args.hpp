@@ -36,6 +36,10 @@ std::vector<nlohmann::json> grid_product(const std::vector<std::string>& grids);
 /// Parses "K/N", or takes the shard from Slurm's array variables when `text` is empty.
 std::pair<int, int> parse_shard(const std::string& text);
 
+/// Throws InputError when variants x planners x trials (-1: each scenario's
+/// trials.count) exceeds kMaxBatchTrials.
+void check_batch_size(const std::vector<ScenarioVariant>& variants, size_t planners, int trials);
+
 /// Runs the batch, prints the table and where the files went; returns the exit code.
 int run_and_report(const std::vector<ScenarioVariant>& variants,
                    const std::vector<std::string>& planners, const TrialArgs& args,

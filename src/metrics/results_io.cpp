@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "common/error.hpp"
+#include "common/resource_limits.hpp"
 #include "metrics/summary.hpp"
 
 namespace ranav {
@@ -73,6 +74,9 @@ std::vector<TrialRecord> read_trials_jsonl(const std::string& path, bool tolerat
       if (last && tolerate_truncated_tail) break;  // killed mid-write: the trial reruns
       throw InputError(path + ":" + std::to_string(line_no) + ": not valid JSON");
     }
+    if (out.size() == static_cast<size_t>(kMaxBatchTrials))
+      throw InputError(path + ":" + std::to_string(line_no) + ": more than " + std::to_string(kMaxBatchTrials) +
+                       " records (the limit of one batch)");
     try {
       out.push_back(trial_record_from_json(j));
     } catch (const InputError& e) {

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <type_traits>
 
 #include "common/error.hpp"
 
@@ -58,6 +60,22 @@ template <class T>
 T field(const nlohmann::json& j, const char* key) {
   auto it = j.find(key);
   if (it == j.end()) throw InputError(std::string("/") + key + ": missing field");
+  if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+    // get<T>() would cast a float or an out-of-range integer (undefined for a float).
+    constexpr auto lo = std::numeric_limits<T>::min();
+    constexpr auto hi = static_cast<uint64_t>(std::numeric_limits<T>::max());
+    bool in_range = it->is_number_integer();
+    if (in_range && it->is_number_unsigned()) {
+      in_range = it->get<uint64_t>() <= hi;
+    } else if (in_range) {
+      const int64_t v = it->get<int64_t>();
+      in_range = v >= static_cast<int64_t>(lo) && (v < 0 || static_cast<uint64_t>(v) <= hi);
+    }
+    if (!in_range)
+      throw InputError(std::string("/") + key + ": expected an integer in [" +
+                       std::to_string(lo) + ", " + std::to_string(std::numeric_limits<T>::max()) + "], got " +
+                       it->dump());
+  }
   try {
     return it->get<T>();
   } catch (const nlohmann::json::exception&) {
@@ -101,6 +119,12 @@ TrialRecord trial_record_from_json(const nlohmann::json& j) {
       r.extra[it.key()] = it.value();
   }
   return r;
+}
+
+std::string record_key(const TrialRecord& r) {
+  auto it = r.extra.find("params");
+  const std::string params = it == r.extra.end() ? "{}" : it->dump();
+  return r.scenario + "\t" + r.planner + "\t" + params + "\t" + std::to_string(r.trial);
 }
 
 double percentile(std::vector<double> values, double p) {

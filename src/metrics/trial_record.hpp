@@ -40,6 +40,9 @@ struct TrialRecord {
 nlohmann::json to_json(const TrialRecord& r);
 /// Reads a record written by to_json; throws InputError naming the field.
 TrialRecord trial_record_from_json(const nlohmann::json& j);
+/// The identity of a record's job, the key of --resume and merge: scenario,
+/// planner, swept params (extra "params"), trial.
+std::string record_key(const TrialRecord& r);
 
 /// Percentile of `values` (linear interpolation between order statistics, p in [0, 100]).
 double percentile(std::vector<double> values, double p);

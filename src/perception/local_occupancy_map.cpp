@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "common/error.hpp"
+#include "common/resource_limits.hpp"
 
 namespace ranav {
 
@@ -28,7 +29,11 @@ LocalOccupancyMap::LocalOccupancyMap(const OccupancyParams& params) : params_(pa
   if (!(params_.resolution > 0) || !(params_.window_m >= params_.resolution))
     throw InputError("occupancy map: resolution and window_m must be positive, window >= resolution");
   ego_ = params_.mode == "ego";
-  cells_ = static_cast<int>(std::lround(params_.window_m / params_.resolution));
+  const double side = std::round(params_.window_m / params_.resolution);
+  check_limit(side * side, kMaxGridCells,
+              "occupancy map: map_window_m / map_resolution = " + std::to_string(static_cast<long long>(side)) +
+                  " cells a side", "cells");
+  cells_ = static_cast<int>(side);
   logodds_ = Grid2D<float>(cells_, cells_, params_.resolution, Vec2::Zero(), 0.0f);
   observed_ = Grid2D<uint8_t>(cells_, cells_, params_.resolution, Vec2::Zero(), 0);
   inflated_ = Grid2D<uint8_t>(cells_, cells_, params_.resolution, Vec2::Zero(), kFree);

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "common/error.hpp"
+#include "common/resource_limits.hpp"
 
 namespace ranav {
 
@@ -15,6 +16,8 @@ RiskGridMap::RiskGridMap(int width, int height, double resolution, const Vec2& o
   if (width <= 0 || height <= 0 || !(resolution > 0.0))
     throw InputError("risk grid: size " + std::to_string(width) + "x" + std::to_string(height) +
                      " at resolution " + std::to_string(resolution) + " is not a valid grid");
+  check_limit(static_cast<long double>(width) * height, kMaxGridCells,
+              "risk grid: " + std::to_string(width) + " x " + std::to_string(height), "cells");
   samples_ = Grid2D<RiskSample>(width, height, resolution, origin);
   blocks_x_ = (width + kBlock - 1) / kBlock;
   blocks_y_ = (height + kBlock - 1) / kBlock;
@@ -23,9 +26,12 @@ RiskGridMap::RiskGridMap(int width, int height, double resolution, const Vec2& o
 
 RiskGridMap RiskGridMap::covering(const Vec2& lo, const Vec2& hi, RiskParams params) {
   const double res = params.resolution;
-  const int w = std::max(1, static_cast<int>(std::ceil((hi.x() - lo.x()) / res)));
-  const int h = std::max(1, static_cast<int>(std::ceil((hi.y() - lo.y()) / res)));
-  return RiskGridMap(w, h, res, lo, std::move(params));
+  const double w = std::max(1.0, std::ceil((hi.x() - lo.x()) / res));
+  const double h = std::max(1.0, std::ceil((hi.y() - lo.y()) / res));
+  // Checked before the conversion to int, which a fine resolution would overflow.
+  check_limit(static_cast<long double>(w) * h, kMaxGridCells,
+              "risk grid: the area at resolution " + std::to_string(res) + " m", "cells");
+  return RiskGridMap(static_cast<int>(w), static_cast<int>(h), res, lo, std::move(params));
 }
 
 CellWindow RiskGridMap::window_of(const SourceRisk& m) const {

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "common/grid.hpp"
+#include "common/resource_limits.hpp"
 
 namespace ranav {
 
@@ -31,7 +32,7 @@ enum MovingAiTerrain : uint8_t {
 };
 
 /// Largest map accepted (cells), so a corrupt header cannot ask for gigabytes.
-constexpr long long kMovingAiMaxCells = 1LL << 24;
+constexpr long long kMovingAiMaxCells = kMaxGridCells;
 
 /// A parsed .map file.
 struct MovingAiMap {

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "common/params.hpp"
+#include "common/resource_limits.hpp"
 #include "scenario/randomize.hpp"
 
 namespace ranav {
@@ -173,6 +174,11 @@ std::string convexity_problem(const std::vector<Vec2>& v) {
 
 std::vector<SchemaError> check_scenario_semantics(const Scenario& s) {
   std::vector<SchemaError> out;
+  for (const double c : {s.bounds_min.x(), s.bounds_min.y(), s.bounds_max.x(), s.bounds_max.y()})
+    if (!(std::abs(c) <= kMaxWorldCoordinate)) {
+      out.push_back({"/bounds", "coordinate " + num(c) + " exceeds the limit of +-" + num(kMaxWorldCoordinate) + " m"});
+      return out;
+    }
   if (!(s.bounds_min.x() < s.bounds_max.x()) || !(s.bounds_min.y() < s.bounds_max.y())) {
     out.push_back({"/bounds", "min " + point_text(s.bounds_min) + " must be below max " +
                                   point_text(s.bounds_max) + " in x and in y"});
