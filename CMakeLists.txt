@@ -19,6 +19,16 @@ if(RANAV_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# libFuzzer targets in tests/fuzz (clang only; never part of the default build).
+option(RANAV_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
+if(RANAV_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "RANAV_FUZZ=ON needs clang: -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 include(third_party/Dependencies.cmake)
 
@@ -151,4 +161,8 @@ if(benchmark_FOUND AND RANAV_BENCH_SRCS)
   # Not part of `all`: build with `cmake --build build --target ranav_microbench`.
   add_executable(ranav_microbench EXCLUDE_FROM_ALL ${RANAV_BENCH_SRCS})
   target_link_libraries(ranav_microbench PRIVATE ranav_sim benchmark::benchmark benchmark::benchmark_main)
+endif()
+
+if(RANAV_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

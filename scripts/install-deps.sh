@@ -4,7 +4,8 @@ set -euo pipefail
 packages=(build-essential cmake pkg-config git
   libeigen3-dev libbox2d-dev libopencv-dev nlohmann-json3-dev catch2
   libosmesa6-dev liblbfgspp-dev libcli11-dev libbenchmark-dev
-  libtorch-dev)
+  libtorch-dev
+  clang-14 libclang-rt-14-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")

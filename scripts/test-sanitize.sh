@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Unit tests under AddressSanitizer + UndefinedBehaviorSanitizer
+# (-DRANAV_SANITIZE=ON, GCC) in build-asan/. Any sanitizer report fails the
+# run: UBSan halts on the first error, LeakSanitizer checks every test process.
+#
+# Which tests: the unit tests of the stage libraries, RANAV_SANITIZE_TESTS
+# (default below: every tests/<module> whose code does not run whole
+# closed-loop trials). Left out for time, and run unsanitized by
+# scripts/test.sh: sim, the baselines (astar, dstar, ego, straight), app
+# (the CLI end to end), render, pathbench and regression_success_counts,
+# which fly full trials or sweeps and are most of the suite's run time.
+# Usage: scripts/test-sanitize.sh [extra ctest arguments]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
+modules=${RANAV_SANITIZE_TESTS:-"scenario world sensing risk perception trajectory control metrics planning"}
+jobs=$(nproc 2>/dev/null || echo 2)
+launcher=()
+command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+start=$(date +%s)
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DRANAV_SANITIZE=ON -DRANAV_BUILD_TESTS=ON "${launcher[@]}" >/dev/null
+targets=()
+regex=""
+for m in $modules; do
+  targets+=("test_$m")
+  regex+="${regex:+|}$m"
+done
+cmake --build build-asan -j "$jobs" --target "${targets[@]}"
+built=$(date +%s)
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1
+export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+ctest --test-dir build-asan --output-on-failure -j "$jobs" -R "^($regex): " "$@"
+echo "test-sanitize: clean; build $((built - start)) s, tests $(( $(date +%s) - built )) s ($modules)"
