@@ -20,6 +20,8 @@ void RenderParams::describe(ParamTable& t) {
   t.add("tube_radius_m", tube_radius_m, "radius of the 3-D trajectory tubes (m)", 0.001, 10);
   t.add("video_fps", video_fps, "video frame rate (1/s)", 1, 240);
   t.add("video_every_frames", video_every_frames, "video frame every n-th trace frame", 1, 1e6);
+  t.add("video_3d_camera", video_3d_camera, "camera of the 3-D panel beside a video's top-down view",
+        {"chase", "overview"});
   t.add("chart_width", chart_width, "chart width (px)", 100, 8192);
   t.add("chart_height", chart_height, "chart height (px)", 100, 8192);
 }

@@ -1,6 +1,8 @@
 // Every setting of the renderers (top-down, 3-D, video, charts), with its
 // default in one place.
 #pragma once
+#include <string>
+
 #include "common/params.hpp"
 
 namespace ranav {
@@ -28,6 +30,7 @@ struct RenderParams {
   // Video
   double video_fps = 20.0;     // frame rate of the per-trial video (frames per second)
   int video_every_frames = 2;  // video frame every n-th trace frame
+  std::string video_3d_camera = "chase";  // camera of the 3-D panel of a video: chase or overview
   // Charts
   int chart_width = 900;       // chart width (px)
   int chart_height = 520;      // chart height (px)

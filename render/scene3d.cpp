@@ -25,6 +25,11 @@ constexpr float kAmbient = 0.5f, kDiffuse = 0.55f, kFill = 0.25f;
 constexpr double kOverviewMarkerShare = 0.002;
 /// Overview: the robot drawn at most this many times its size.
 constexpr double kOverviewRobotScale = 3.0;
+/// Overview camera: elevation above the ground, turn off the flight axis
+/// (towards the right of the flight), distance as a share of the scene diagonal.
+constexpr double kOverviewElevationRad = 50.0 * M_PI / 180.0;
+constexpr double kOverviewSideRad = 20.0 * M_PI / 180.0;
+constexpr double kOverviewDistance = 0.72;
 /// Near clipping plane (m).
 constexpr double kNear = 0.1;
 
@@ -234,10 +239,16 @@ cv::Mat render_3d(GlContext& ctx, const std::vector<const TrialTrace*>& traces, 
   glFrustum(-top * w / h, top * w / h, -top, top, kNear, 4.0 * diag + 100.0);
   glMatrixMode(GL_MODELVIEW);
   if (camera == Camera3D::Overview) {
+    // From behind the start, looking along the flight and a little from the
+    // side: the scenes line their buildings along the flight, so a view from
+    // across the street would look at a facade.
     const Vec2 c = 0.5 * (lo + hi);
     const Vec3 target(c.x(), c.y(), 0.0);
-    const Vec3 dir = Vec3(-0.15, -0.75, 0.65).normalized();
-    look_at(target + 0.72 * diag * dir, target, Vec3(0, 0, 1));
+    const Vec2 along = sc.robot.goal - sc.robot.start;
+    const double heading = along.norm() > 1e-6 ? std::atan2(along.y(), along.x()) : 0.0;
+    const double az = heading + M_PI + kOverviewSideRad, el = kOverviewElevationRad;
+    const Vec3 dir(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+    look_at(target + kOverviewDistance * diag * dir, target, Vec3(0, 0, 1));
   } else {
     const Vec2 hd = heading_of(tr, frame);
     const Vec3 p(f.robot.p.x(), f.robot.p.y(), sc.robot.altitude);
@@ -291,9 +302,12 @@ cv::Mat render_3d(GlContext& ctx, const std::vector<const TrialTrace*>& traces, 
     gl_colour(colour::kPlanned);
     tube(tr.plans[static_cast<size_t>(f.plan)].points, z, 0.5 * tube_r);
   }
+  // At the first trace's last frame every path is drawn whole: the trials of
+  // other planners may last longer.
+  const bool whole = frame + 1 == tr.frames.size();
   for (size_t k = 0; k < traces.size(); ++k) {
     const TrialTrace& t = *traces[k];
-    const size_t upto = std::min(t.path.size(), static_cast<size_t>(f.step) + 1);
+    const size_t upto = whole ? t.path.size() : std::min(t.path.size(), static_cast<size_t>(f.step) + 1);
     gl_colour(traces.size() == 1 ? colour::kExecuted : planner_bgr(k));
     tube(std::vector<Vec2>(t.path.begin(), t.path.begin() + static_cast<long>(upto)), z, tube_r);
     if (auto hit = t.collision_point(); hit && upto == t.path.size()) {

@@ -16,14 +16,14 @@ namespace ranav {
 
 /// Where the 3-D camera looks from.
 enum class Camera3D {
-  Overview,  // the whole scenario from above its south side
+  Overview,  // the whole scenario from above and behind the start, looking along the flight
   Chase      // behind and above the robot, looking along its heading
 };
 
 /// A 3-D picture of trace frame `frame` of the first trace (obstacles, robot,
 /// its tracked trajectory); the executed path of every trace is drawn up to
-/// the same time, each in its planner colour (a single trace: the executed-path
-/// colour). `ctx` must be params.width_3d x params.height_3d and is made current.
+/// the same time (at the first trace's last frame: whole), each in its planner
+/// colour (a single trace: the executed-path colour). `ctx` must be params.width_3d x params.height_3d and is made current.
 cv::Mat render_3d(GlContext& ctx, const std::vector<const TrialTrace*>& traces, size_t frame, Camera3D camera,
                   const RenderParams& params);
 

@@ -24,6 +24,9 @@ constexpr double kRiskScalePercentile = 0.9;
 
 const cv::Scalar kWhite(255, 255, 255), kBlack(0, 0, 0), kGridMinor(238, 238, 238), kGridMajor(215, 215, 215);
 
+/// Gap between a Type III object's footprint and its ring (m).
+constexpr double kRingGapM = 0.2;
+
 /// Pixel coordinates with 4 fractional bits, for anti-aliased drawing.
 constexpr int kShift = 4;
 cv::Point fixed(const cv::Point2d& p) {
@@ -151,17 +154,26 @@ void draw_risk(Canvas& c, const std::vector<PerceivedObject>& objects, const Ren
   cv::Mat warp = (cv::Mat_<double>(2, 3) << f, 0, c0.x - p0.x + 0.5 * f - 0.5, 0, f, c0.y - p0.y + 0.5 * f - 0.5);
   cv::Mat q;
   cv::warpAffine(cells, q, warp, cv::Size(p1.x - p0.x, p1.y - p0.y), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+  // White -> yellow -> red ramp, opacity growing with the risk, as whole-image
+  // operations (a per-pixel loop was the largest cost of a video frame).
+  cv::Mat u, alpha, ramp_g;
+  cv::min(cv::max(q, 0.0), 1.0, u);
+  cv::sqrt(u, alpha);
+  alpha *= kRiskAlpha;
+  alpha.setTo(0.0, u < static_cast<float>(kRiskFloor * rmax / scale));
+  ramp_g = (1.0 - u) * (255.0 * 0.9) + 20.0;
   cv::Mat roi = c.img()(cv::Rect(p0, q.size()));
-  for (int r = 0; r < roi.rows; ++r)
-    for (int col = 0; col < roi.cols; ++col) {
-      const double u = std::clamp(static_cast<double>(q.at<float>(r, col)), 0.0, 1.0);
-      if (u * scale < kRiskFloor * rmax) continue;
-      // White -> yellow -> red ramp, opacity growing with the risk.
-      const cv::Scalar h(0, 255 * (1.0 - u) * 0.9 + 20, 235);
-      const double a = kRiskAlpha * std::sqrt(u);
-      cv::Vec3b& d = roi.at<cv::Vec3b>(r, col);
-      for (int k = 0; k < 3; ++k) d[k] = static_cast<uint8_t>(std::lround(d[k] * (1.0 - a) + h[k] * a));
-    }
+  std::vector<cv::Mat> ch;
+  cv::split(roi, ch);
+  const cv::Mat keep = 1.0 - alpha;
+  const cv::Mat heat[3] = {cv::Mat::zeros(u.size(), CV_32F), ramp_g, cv::Mat(u.size(), CV_32F, cv::Scalar(235.0))};
+  for (int k = 0; k < 3; ++k) {
+    cv::Mat f;
+    ch[k].convertTo(f, CV_32F);
+    cv::Mat blended = f.mul(keep) + heat[k].mul(alpha);
+    blended.convertTo(ch[k], CV_8U);
+  }
+  cv::merge(ch, roi);
   if (!params.show_gradient) return;
   const double step = params.gradient_every_m;
   double gmax = 0.0;
@@ -194,8 +206,13 @@ void draw_obstacles(Canvas& c, const Scenario& sc, const std::vector<TrueObjectS
     const cv::Scalar fill = lighter(class_bgr(o.cls), fade);
     c.fill_polygon(footprint(o.shape, offset), fill, lighter(kBlack, fade), 1);
     if (rings && i < states.size() && is_standing(o, states[i])) {
-      const double r = o.shape.kind == Shape::Kind::Circle ? o.shape.radius : o.shape.half_extent.norm();
-      c.circle(o.shape.center + offset, r + 0.2, colour::kStandingRing, 2);
+      // The footprint grown by the ring gap: a circle round a person, a box round a parked vehicle.
+      Shape grown = o.shape;
+      grown.radius += kRingGapM;
+      grown.half_extent += Vec2(kRingGapM, kRingGapM);
+      std::vector<Vec2> ring = footprint(grown, offset);
+      ring.push_back(ring.front());
+      c.polyline(ring, colour::kStandingRing, 2);
     }
   }
 }
@@ -456,10 +473,17 @@ cv::Mat render_top_down_comparison(const std::vector<const TrialTrace*>& traces,
     if (t.record) label += std::string(" (") + to_string(t.record->outcome) + ")";
     legend.push_back({LegendItem::Line, col, label});
   }
+  legend.push_back({LegendItem::Ring, colour::kStandingRing, "type III at the start"});
   legend.push_back({LegendItem::Dashed, cv::Scalar(150, 150, 150), "obstacle track"});
+  legend.push_back({LegendItem::Ring, cv::Scalar(150, 150, 150), "obstacle at the end"});
+  if (std::any_of(traces.begin(), traces.end(), [](const TrialTrace* t) { return t->collision_point().has_value(); }))
+    legend.push_back({LegendItem::Cross, colour::kCollision, "collision"});
   draw_scale_bar(c);
-  draw_title(c, sc.name + " | trial " + std::to_string(first.trial) + " | " + std::to_string(traces.size()) +
-                    " planners");
+  // The title names each planner's outcome, so that the figure reads without its legend.
+  std::string title = sc.name + " | trial " + std::to_string(first.trial);
+  for (const TrialTrace* t : traces)
+    title += " | " + t->planner + ": " + (t->record ? to_string(t->record->outcome) : "?");
+  draw_title(c, title);
   draw_legend(c, legend);
   return c.img();
 }

@@ -101,10 +101,10 @@ std::vector<BatchJob> canonical_jobs(const std::vector<ScenarioVariant>& variant
 void check_planners(const std::vector<ScenarioVariant>& variants, const std::vector<std::string>& planners) {
   if (planners.empty()) throw InputError("--planners: no planner given");
   for (const auto& name : planners) {
-    const PlannerInfo& info = find_planner(name);
+    find_planner(name);  // an unknown name is reported as such, not under a scenario
     for (const auto& v : variants) {
       try {
-        info.make(planner_params(v.scenario, name));
+        make_planner(name, planner_params(v.scenario, name), -1);
       } catch (const InputError& e) {
         throw InputError(v.scenario.name + ": /planner/" + name + ": " + e.what());
       }
@@ -179,34 +179,49 @@ BatchResult run_batch(const std::vector<ScenarioVariant>& variants,
   JsonlAppender appender(jsonl);
   Progress progress(static_cast<int>(jobs.size()));
   std::vector<TrialRecord> fresh(jobs.size());
-  std::atomic<size_t> next{0};
-  auto worker = [&] {
-    for (size_t i = next++; i < jobs.size(); i = next++) {
-      const ScenarioVariant& v = variants[jobs[i].variant];
-      TrialOptions topt;
-      topt.master_seed = options.seed;
-      try {
-        fresh[i] = run_trial(v.scenario, jobs[i].planner, jobs[i].trial, topt);
-      } catch (const std::exception& e) {
-        // run_trial turns planner faults into records itself; this is the last line of defence.
-        fresh[i] = TrialRecord{};
-        fresh[i].scenario = v.scenario.name;
-        fresh[i].planner = jobs[i].planner;
-        fresh[i].trial = jobs[i].trial;
-        fresh[i].seed = options.seed;
-        fresh[i].outcome = Outcome::Error;
-        fresh[i].message = e.what();
-      }
-      if (!v.params.empty()) fresh[i].extra["params"] = v.params;
-      appender.append(fresh[i]);
-      progress.tick();
+  // The record of a job that holds no trial, only how it ended.
+  auto bare_record = [&](size_t i, Outcome outcome, const std::string& message) {
+    TrialRecord r;
+    r.scenario = variants[jobs[i].variant].scenario.name;
+    r.planner = jobs[i].planner;
+    r.trial = jobs[i].trial;
+    r.seed = options.seed;
+    r.outcome = outcome;
+    r.message = message;
+    return r;
+  };
+  auto run_one = [&](size_t i) {
+    TrialOptions topt;
+    topt.master_seed = options.seed;
+    try {
+      return run_trial(variants[jobs[i].variant].scenario, jobs[i].planner, jobs[i].trial, topt);
+    } catch (const std::exception& e) {
+      // run_trial turns planner faults into records itself; this is the last line of defence.
+      return bare_record(i, Outcome::Error, e.what());
     }
   };
-  const int nthreads = std::max(1, std::min<int>(options.jobs, static_cast<int>(jobs.size())));
-  std::vector<std::thread> threads;
-  for (int k = 1; k < nthreads; ++k) threads.emplace_back(worker);
-  worker();
-  for (auto& th : threads) th.join();
+  auto finish = [&](size_t i, TrialRecord rec) {
+    const ScenarioVariant& v = variants[jobs[i].variant];
+    if (!v.params.empty()) rec.extra["params"] = v.params;
+    fresh[i] = std::move(rec);
+    appender.append(fresh[i]);
+    progress.tick();
+  };
+  const int parallel = std::max(1, std::min<int>(options.jobs, static_cast<int>(jobs.size())));
+  if (options.isolate) {
+    run_isolated(jobs.size(), parallel, options.isolation, run_one,
+                 [&](size_t i, const std::string& reason) { return bare_record(i, Outcome::Crash, reason); },
+                 finish);
+  } else {
+    std::atomic<size_t> next{0};
+    auto worker = [&] {
+      for (size_t i = next++; i < jobs.size(); i = next++) finish(i, run_one(i));
+    };
+    std::vector<std::thread> threads;
+    for (int k = 1; k < parallel; ++k) threads.emplace_back(worker);
+    worker();
+    for (auto& th : threads) th.join();
+  }
 
   for (auto& r : fresh) result.records.push_back(std::move(r));
   result.ran = static_cast<int>(jobs.size());

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "app/isolated_trials.hpp"
 #include "metrics/summary.hpp"
 #include "metrics/trial_record.hpp"
 #include "scenario/scenario.hpp"
@@ -29,6 +30,8 @@ struct BatchOptions {
   bool resume = false;  // skip trials whose key is already in out_dir/trials.jsonl
   int shard_index = 0;  // run the jobs whose canonical index = shard_index (mod shard_count)
   int shard_count = 1;
+  bool isolate = false;       // each trial in a child process (app/isolated_trials.hpp)
+  IsolationLimits isolation;  // the caps of those children
   nlohmann::json describe = nlohmann::json::object();  // command-level settings for provenance
   std::string command_line;                            // for provenance
 };

@@ -50,6 +50,17 @@ void add_trial_options(CLI::App* cmd, TrialArgs& args, const std::string& defaul
   cmd->add_option("--shard", args.shard,
                   "K/N: run only the jobs whose canonical index is K mod N (default: from "
                   "SLURM_ARRAY_TASK_ID and SLURM_ARRAY_TASK_COUNT, else 0/1)");
+  cmd->add_flag("--isolate", args.isolate,
+                "Run each trial in a child process: a segfault, abort or cap reached is recorded as "
+                "outcome `crash` for that trial and the run goes on (--jobs children at a time)");
+  cmd->add_option("--child-mem-mb", args.isolation.memory_mb,
+                  "With --isolate: address-space cap of each child (RLIMIT_AS), MB; 0 = none")
+      ->check(CLI::Range(0, 1 << 24))
+      ->capture_default_str();
+  cmd->add_option("--child-cpu-s", args.isolation.cpu_s,
+                  "With --isolate: CPU-time cap of each child (RLIMIT_CPU), s; 0 = none")
+      ->check(CLI::Range(0, 1 << 30))
+      ->capture_default_str();
 }
 
 std::vector<ScenarioVariant> load_variants(const std::vector<std::string>& paths,
@@ -143,6 +154,8 @@ int run_and_report(const std::vector<ScenarioVariant>& variants,
   opt.seed = args.seed;
   opt.out_dir = args.out;
   opt.resume = args.resume;
+  opt.isolate = args.isolate;
+  opt.isolation = args.isolation;
   std::tie(opt.shard_index, opt.shard_count) = parse_shard(args.shard);
   opt.describe = describe;
   opt.describe["sets"] = args.sets;

@@ -18,9 +18,12 @@ struct TrialArgs {
   std::string out;
   bool resume = false;
   std::string shard;  // "K/N"; empty = from SLURM_ARRAY_TASK_ID / SLURM_ARRAY_TASK_COUNT, else 0/1
+  bool isolate = false;       // --isolate: each trial in a child process
+  IsolationLimits isolation;  // --child-mem-mb, --child-cpu-s
 };
 
-/// Adds --trials, --seed, --jobs, --set, --out, --resume and --shard to `cmd`.
+/// Adds --trials, --seed, --jobs, --set, --out, --resume, --shard, --isolate,
+/// --child-mem-mb and --child-cpu-s to `cmd`.
 void add_trial_options(CLI::App* cmd, TrialArgs& args, const std::string& default_out);
 
 /// Loads and validates every scenario once per parameter set (the --set

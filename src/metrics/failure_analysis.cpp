@@ -63,6 +63,7 @@ std::vector<FailureAnalysisRow> analyse_failures(const std::vector<TrialRecord>&
         case Outcome::Timeout: row.timeout_trials.push_back(r->trial); break;
         case Outcome::Failure: row.failure_trials.push_back(r->trial); break;
         case Outcome::Error: row.error_trials.push_back(r->trial); break;
+        case Outcome::Crash: row.crash_trials.push_back(r->trial); break;
         case Outcome::Success: break;
       }
     }
@@ -98,13 +99,16 @@ std::string failure_analysis_markdown(const std::vector<FailureAnalysisRow>& row
   }
   bool other = false;
   for (const FailureAnalysisRow& r : rows)
-    other = other || !r.timeout_trials.empty() || !r.failure_trials.empty() || !r.error_trials.empty();
+    other = other || !r.timeout_trials.empty() || !r.failure_trials.empty() || !r.error_trials.empty() ||
+            !r.crash_trials.empty();
   if (other) {
-    os << "\n| Scene | Planner | Timeouts | Planner failures | Errors |\n|---|---|---|---|---|\n";
+    os << "\n| Scene | Planner | Timeouts | Planner failures | Errors | Crashes |\n|---|---|---|---|---|---|\n";
     for (const FailureAnalysisRow& r : rows) {
-      if (r.timeout_trials.empty() && r.failure_trials.empty() && r.error_trials.empty()) continue;
+      if (r.timeout_trials.empty() && r.failure_trials.empty() && r.error_trials.empty() && r.crash_trials.empty())
+        continue;
       os << "| " << r.scenario << " | " << r.planner + params_suffix(r.params) << " | " << id_list(r.timeout_trials)
-         << " | " << id_list(r.failure_trials) << " | " << id_list(r.error_trials) << " |\n";
+         << " | " << id_list(r.failure_trials) << " | " << id_list(r.error_trials) << " | "
+         << id_list(r.crash_trials) << " |\n";
     }
   }
   return os.str();

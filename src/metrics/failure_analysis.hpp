@@ -27,7 +27,7 @@ struct FailureAnalysisRow {
   int trials = 0;
   int collisions = 0;
   std::vector<CollisionGroup> groups;  // sorted by class, then standing before walking
-  std::vector<int> timeout_trials, failure_trials, error_trials;  // ascending
+  std::vector<int> timeout_trials, failure_trials, error_trials, crash_trials;  // ascending
 };
 
 /// Groups `records` by (scenario, planner, params) in sorted order and counts
@@ -36,7 +36,7 @@ std::vector<FailureAnalysisRow> analyse_failures(const std::vector<TrialRecord>&
 
 /// Markdown: one table row per (scenario, planner, class, standing) with the
 /// count, the obstacles hit (with their counts) and the trial ids, then the
-/// timeouts, failures and errors.
+/// timeouts, failures, errors and crashes.
 std::string failure_analysis_markdown(const std::vector<FailureAnalysisRow>& rows);
 
 }  // namespace ranav

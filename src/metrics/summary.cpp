@@ -60,6 +60,7 @@ std::vector<SummaryRow> summarize(const std::vector<TrialRecord>& records) {
         case Outcome::Timeout: ++row.timeout; break;
         case Outcome::Failure: ++row.failure; break;
         case Outcome::Error: ++row.error; break;
+        case Outcome::Crash: ++row.crash; break;
       }
       length_sum += r->path_length_m;
       clearance_sum += r->min_clearance_m;
@@ -71,7 +72,7 @@ std::vector<SummaryRow> summarize(const std::vector<TrialRecord>& records) {
     }
     for (const auto& [trial, r] : by_trial)
       if (r->outcome != Outcome::Success) row.failed_trials.push_back(trial);
-    if (row.success + row.collision + row.timeout + row.failure + row.error != row.trials)
+    if (row.success + row.collision + row.timeout + row.failure + row.error + row.crash != row.trials)
       throw std::logic_error("outcome counts do not sum to the number of trials");
     const double n = row.trials;
     row.success_rate = row.success / n;
@@ -103,7 +104,7 @@ std::string summary_csv(const std::vector<SummaryRow>& rows) {
   std::ostringstream os;
   os << "scenario,planner";
   for (const auto& k : swept) os << "," << csv_cell(k);
-  os << ",trials,success,collision,timeout,failure,error,success_rate,success_ci_low,"
+  os << ",trials,success,collision,timeout,failure,error,crash,success_rate,success_ci_low,"
         "success_ci_high,flight_s_mean,flight_s_n,path_length_m_mean,min_clearance_m_mean,"
         "replans_mean,plan_calls,plan_ms_mean,plan_ms_p50,plan_ms_p90,plan_ms_p99,plan_ms_max,"
         "failed_trials\n";
@@ -113,7 +114,7 @@ std::string summary_csv(const std::vector<SummaryRow>& rows) {
     std::string failed;
     for (int t : r.failed_trials) failed += (failed.empty() ? "" : " ") + std::to_string(t);
     os << "," << r.trials << "," << r.success << "," << r.collision << "," << r.timeout << ","
-       << r.failure << "," << r.error << "," << fmt(r.success_rate, 4) << ","
+       << r.failure << "," << r.error << "," << r.crash << "," << fmt(r.success_rate, 4) << ","
        << fmt(r.success_ci_low, 4) << "," << fmt(r.success_ci_high, 4) << ","
        << fmt(r.flight_s_mean, 3) << "," << r.flight_s_n << "," << fmt(r.path_length_m_mean, 3)
        << "," << fmt(r.min_clearance_m_mean, 3) << "," << fmt(r.replans_mean, 2) << ","
@@ -138,8 +139,8 @@ std::string pct(double x) { return fmt(100.0 * x, 1); }
 std::string summary_text_table(const std::vector<SummaryRow>& rows) {
   std::ostringstream os;
   char line[512];
-  std::snprintf(line, sizeof line, "%-24s %-14s %5s %5s %5s %5s %5s %5s  %-22s %9s %9s %9s\n",
-                "scenario", "planner", "n", "succ", "coll", "tout", "fail", "err",
+  std::snprintf(line, sizeof line, "%-24s %-14s %5s %5s %5s %5s %5s %5s %5s  %-22s %9s %9s %9s\n",
+                "scenario", "planner", "n", "succ", "coll", "tout", "fail", "err", "crash",
                 "success % [95% CI]", "flight_s", "plan_p50", "plan_p99");
   os << line;
   for (const auto& r : rows) {
@@ -148,9 +149,9 @@ std::string summary_text_table(const std::vector<SummaryRow>& rows) {
     if (!pl.empty()) name += " " + pl;
     const std::string rate = pct(r.success_rate) + " [" + pct(r.success_ci_low) + ", " +
                              pct(r.success_ci_high) + "]";
-    std::snprintf(line, sizeof line, "%-24s %-14s %5d %5d %5d %5d %5d %5d  %-22s %9.2f %9.3f %9.3f\n",
+    std::snprintf(line, sizeof line, "%-24s %-14s %5d %5d %5d %5d %5d %5d %5d  %-22s %9.2f %9.3f %9.3f\n",
                   r.scenario.c_str(), name.c_str(), r.trials, r.success, r.collision, r.timeout,
-                  r.failure, r.error, rate.c_str(), r.flight_s_mean, r.plan_ms_p50, r.plan_ms_p99);
+                  r.failure, r.error, r.crash, rate.c_str(), r.flight_s_mean, r.plan_ms_p50, r.plan_ms_p99);
     os << line;
   }
   return os.str();
@@ -159,15 +160,15 @@ std::string summary_text_table(const std::vector<SummaryRow>& rows) {
 std::string summary_markdown_table(const std::vector<SummaryRow>& rows) {
   std::ostringstream os;
   os << "| scenario | planner | trials | success rate [Wilson 95 %] | collision | timeout | "
-        "failure | error | planning time p50 / p99 (ms) | flight time (s, n) |\n";
-  os << "|---|---|---:|---|---:|---:|---:|---:|---|---|\n";
+        "failure | error | crash | planning time p50 / p99 (ms) | flight time (s, n) |\n";
+  os << "|---|---|---:|---|---:|---:|---:|---:|---:|---|---|\n";
   for (const auto& r : rows) {
     std::string name = r.planner;
     const std::string pl = params_label(r.params);
     if (!pl.empty()) name += " (" + pl + ")";
     os << "| " << r.scenario << " | " << name << " | " << r.trials << " | " << pct(r.success_rate)
        << " % [" << pct(r.success_ci_low) << ", " << pct(r.success_ci_high) << "] | "
-       << r.collision << " | " << r.timeout << " | " << r.failure << " | " << r.error << " | "
+       << r.collision << " | " << r.timeout << " | " << r.failure << " | " << r.error << " | " << r.crash << " | "
        << fmt(r.plan_ms_p50, 3) << " / " << fmt(r.plan_ms_p99, 3) << " | "
        << (r.flight_s_n > 0 ? fmt(r.flight_s_mean, 2) : std::string("–")) << " (" << r.flight_s_n
        << ") |\n";

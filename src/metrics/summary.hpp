@@ -14,7 +14,7 @@ struct SummaryRow {
   std::string planner;
   nlohmann::json params = nlohmann::json::object();  // swept keys of this row (record field "params")
   int trials = 0;
-  int success = 0, collision = 0, timeout = 0, failure = 0, error = 0;
+  int success = 0, collision = 0, timeout = 0, failure = 0, error = 0, crash = 0;
   double success_rate = 0.0, success_ci_low = 0.0, success_ci_high = 0.0;
   double flight_s_mean = 0.0;  // over successful trials only
   int flight_s_n = 0;

@@ -16,13 +16,14 @@ const char* to_string(Outcome o) {
     case Outcome::Timeout: return "timeout";
     case Outcome::Failure: return "failure";
     case Outcome::Error: return "error";
+    case Outcome::Crash: return "crash";
   }
   return "error";
 }
 
 Outcome outcome_from_string(const std::string& s) {
   for (Outcome o : {Outcome::Success, Outcome::Collision, Outcome::Timeout, Outcome::Failure,
-                    Outcome::Error})
+                    Outcome::Error, Outcome::Crash})
     if (s == to_string(o)) return o;
   throw InputError("unknown outcome '" + s + "'");
 }

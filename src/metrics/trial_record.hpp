@@ -9,10 +9,12 @@
 
 namespace ranav {
 
-/// How a trial ended. Outcomes exclude each other.
-enum class Outcome { Success, Collision, Timeout, Failure, Error };
+/// How a trial ended. Outcomes exclude each other. Crash: the trial's child
+/// process (`--isolate`) died (signal, memory or CPU cap) before it could
+/// write a record; `message` says how.
+enum class Outcome { Success, Collision, Timeout, Failure, Error, Crash };
 const char* to_string(Outcome o);
-/// Parses "success" ... "error"; throws InputError otherwise.
+/// Parses "success" ... "crash"; throws InputError otherwise.
 Outcome outcome_from_string(const std::string& s);
 
 struct TrialRecord {
@@ -24,7 +26,7 @@ struct TrialRecord {
   std::string collided_with;        // obstacle id (or "bounds"); empty unless collision
   std::string collided_class;       // semantic class of what was hit
   bool collided_was_standing = false;  // the hit obstacle had been standing still (sudden start)
-  std::string message;              // failure or error message
+  std::string message;              // failure, error or crash message
   double flight_s = 0.0;            // simulated time until the trial ended
   double path_length_m = 0.0;
   double min_clearance_m = 0.0;     // minimum distance from the robot's disc to any obstacle

@@ -35,6 +35,7 @@ void TrialSpec::describe(ParamTable& t) {
   t.add("count", count, "default number of trials of `ranav run`", 1, 100000);
   t.add("timeout_s", timeout_s, "simulated seconds before a trial is a timeout", 0.1, 100000);
   t.add("goal_tolerance", goal_tolerance, "success radius around the goal (m)", 0.01, 100);
+  t.add("max_steps", max_steps, "steps after which a trial still flying ends as an error", 1, 100000000);
 }
 
 }  // namespace ranav

@@ -93,6 +93,10 @@ struct TrialSpec {
   int count = 10;               // default number of trials of `ranav run`
   double timeout_s = 60.0;      // simulated seconds before a trial is a timeout
   double goal_tolerance = 0.3;  // m, success radius around the goal
+  /// Per-trial step cap: a trial still flying after this many steps ends as
+  /// `error` (the harness stopped it early; its result is unknown), so that a
+  /// file asking for timeout_s / step_s = 10^9 steps cannot run for days.
+  int max_steps = 1000000;
   void describe(ParamTable& t);
 };
 

@@ -8,6 +8,7 @@
 #include "baselines/straight/straight.hpp"
 #include "common/error.hpp"
 #include "planning/ranav_planner.hpp"
+#include "sim/fault_injection.hpp"
 
 namespace ranav {
 
@@ -47,6 +48,13 @@ const PlannerInfo& find_planner(const std::string& name) {
   const std::string hint = did_you_mean(name, names);
   throw InputError("unknown planner '" + name + "'" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
                    "; known planners: " + list);
+}
+
+std::unique_ptr<Planner> make_planner(const std::string& name, const nlohmann::json& params, int trial_index) {
+  const PlannerInfo& info = find_planner(name);
+  nlohmann::json own = params;
+  const FaultInjection fault = take_fault_injection(own, "planner." + name);
+  return inject_fault(info.make(own), fault, trial_index);
 }
 
 }  // namespace ranav

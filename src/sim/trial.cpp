@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <new>
 #include <numeric>
 #include <optional>
 
@@ -26,7 +27,6 @@ void TrialLoopParams::describe(ParamTable& t) {
         "a sudden-start obstacle hit less than this after it began walking counts as standing (s)", 0, 1e3);
   t.add("no_trajectory_timeout_s", no_trajectory_timeout_s,
         "failure when the planner has produced no trajectory by this time (s)", 0, 1e6);
-  t.add("step_cap_margin", step_cap_margin, "steps allowed beyond timeout_s / step_s", 1, 1e6);
   t.add("controller_kp", controller.kp, "position gain of the tracking controller (1/s^2)", 0, 1e4);
   t.add("controller_kd", controller.kd, "velocity gain of the tracking controller (1/s)", 0, 1e3);
   t.add("velocity_iterations", world.velocity_iterations, "Box2D velocity iterations per step", 1, 100);
@@ -185,7 +185,13 @@ Vec2 TrialRun::command(const RobotState& st) {
     return Vec2::Zero();
   }
   const Vec2 a = controller_.acceleration(st.p, st.v, ref, limits_.a_max);
-  return PointMass::next_velocity(st.v, a, s_.step_s, limits_.a_max, limits_.v_max);
+  const Vec2 v_next = PointMass::next_velocity(st.v, a, s_.step_s, limits_.a_max, limits_.v_max);
+  // A finite reference can still overflow the controller (a reference 1e308 m away).
+  if (!finite(v_next)) {
+    end(Outcome::Error, "velocity command is not finite at t=" + std::to_string(st.t));
+    return Vec2::Zero();
+  }
+  return v_next;
 }
 
 void TrialRun::fly() {
@@ -197,7 +203,7 @@ void TrialRun::fly() {
   }
   Schedule scans(1.0 / lidar_.period(), dt), plans(rate, dt);
   const long timeout_steps = static_cast<long>(std::ceil(s_.trials.timeout_s / dt - kScheduleTolerance));
-  const long step_cap = timeout_steps + opt_.loop.step_cap_margin;
+  const long step_cap = s_.trials.max_steps;
 
   RobotState st = state();
   planner_->reset(st, s_.robot.goal, limits_);
@@ -222,8 +228,15 @@ void TrialRun::fly() {
       end(Outcome::Success);
       return;
     }
-    if (world_.step_index() >= timeout_steps || world_.step_index() >= step_cap) {
+    if (world_.step_index() >= timeout_steps) {
       end(Outcome::Timeout);
+      return;
+    }
+    // Not a timeout: the planner was not given the scenario's timeout_s, so
+    // the harness, not the planner, ended the trial and its result is unknown.
+    if (world_.step_index() >= step_cap) {
+      end(Outcome::Error, "step cap trials.max_steps=" + std::to_string(step_cap) + " reached at t=" +
+                              std::to_string(st.t) + " s, before timeout_s");
       return;
     }
     if (scans.due(st.t)) scan_ = lidar_.scan(world_, st.t);
@@ -284,16 +297,18 @@ TrialRecord run_trial(const Scenario& scenario, const std::string& planner_name,
   rec.seed = options.master_seed;
 
   // Input faults (unknown planner, bad parameters, a bad scenario) throw.
-  const PlannerInfo& info = find_planner(planner_name);
   const Scenario drawn = draw_trial(scenario, options.master_seed, trial_index);
   nlohmann::json params = nlohmann::json::object();
   if (drawn.planner.is_object() && drawn.planner.contains(planner_name)) params = drawn.planner[planner_name];
-  std::unique_ptr<Planner> planner = info.make(params);
+  std::unique_ptr<Planner> planner = make_planner(planner_name, params, trial_index);
   TrialRun run(drawn, planner_name, trial_index, options, std::move(planner), observer, rec);
 
   // From here on every fault is the trial's outcome.
   try {
     run.fly();
+  } catch (const std::bad_alloc&) {
+    rec.outcome = Outcome::Error;
+    rec.message = kOutOfMemoryMessage;
   } catch (const std::exception& e) {
     rec.outcome = Outcome::Error;
     rec.message = std::string("exception: ") + e.what();

@@ -14,6 +14,9 @@ namespace ranav {
 
 class TrialObserver;
 
+/// The message of an `error` record whose trial ran out of memory.
+inline constexpr const char* kOutOfMemoryMessage = "out of memory (std::bad_alloc)";
+
 /// Fixed rules of the loop (the same for every planner).
 struct TrialLoopParams {
   /// A sudden-start obstacle hit before it walked, or less than this long
@@ -21,8 +24,6 @@ struct TrialLoopParams {
   double standing_window_s = 1.0;
   /// The trial is a failure when the planner has produced no trajectory by then.
   double no_trajectory_timeout_s = 3.0;
-  /// Steps allowed beyond timeout_s / step_s before the loop gives up.
-  int step_cap_margin = 100;
   TrackingControllerParams controller;
   WorldParams world;
   void describe(ParamTable& t);
@@ -38,8 +39,10 @@ struct TrialOptions {
 /// Draws trial `trial_index` of `scenario` (its randomize block applied),
 /// flies `planner_name` through it and returns the record. Deterministic:
 /// the same inputs give a bit-identical trajectory_hash. Never throws for a
-/// planner's fault: exceptions and NaNs become an `error` outcome. Throws
-/// InputError for an unknown planner, bad planner parameters or a bad scenario.
+/// planner's fault: exceptions, a non-finite reference or command, and
+/// reaching trials.max_steps become an `error` outcome with its message
+/// (kOutOfMemoryMessage for std::bad_alloc). Throws InputError for an unknown
+/// planner, bad planner parameters or a bad scenario.
 TrialRecord run_trial(const Scenario& scenario, const std::string& planner_name, int trial_index,
                       const TrialOptions& options);
 
