@@ -26,6 +26,7 @@ int run_cli(int argc, char** argv) {
   register_regress(app, exit_code);
   register_pathbench(app, exit_code);
   register_render(app, exit_code);
+  register_dataset(app, exit_code);
   register_train(app, exit_code);
   register_eval_ssc(app, exit_code);
   if (argc > 1 && argv[1][0] != '-') {

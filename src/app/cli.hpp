@@ -20,6 +20,7 @@ void register_merge(CLI::App& app, int& exit_code);
 void register_regress(CLI::App& app, int& exit_code);
 void register_pathbench(CLI::App& app, int& exit_code);
 void register_render(CLI::App& app, int& exit_code);
+void register_dataset(CLI::App& app, int& exit_code);
 void register_train(CLI::App& app, int& exit_code);
 void register_eval_ssc(CLI::App& app, int& exit_code);
 

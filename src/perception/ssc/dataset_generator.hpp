@@ -24,7 +24,7 @@ namespace ranav::ssc {
 struct PoseParams {
   double sensor_height_min_m = 0.8;  // the robot's flight heights
   double sensor_height_max_m = 1.6;
-  double pose_margin_m = 4.0;        // keep poses this far inside the scene's edge (m)
+  double pose_margin_m = 12.8;       // keep poses this far inside the scene's edge (m): half the default grid, so its labels lie in the scene
   double pose_clearance_m = 1.0;     // least distance from a pose to any footprint (m)
   int pose_tries = 500;              // attempts to draw a pose before the scene is given up
   double pose_interval_s = 1.0;      // simulated time between two poses of a scene

@@ -27,6 +27,8 @@ uint8_t ssc_class(SemanticClass c) {
 
 namespace {
 double overlap(double a0, double a1, double b0, double b1) { return std::max(0.0, std::min(a1, b1) - std::max(a0, b0)); }
+/// A height above any grid.
+constexpr double kAboveAll = 1e300;
 }  // namespace
 
 std::vector<uint8_t> semantic_ground_truth(const World& world, const Vec2& centre, const GridSpec& spec,
@@ -44,9 +46,12 @@ std::vector<uint8_t> semantic_ground_truth(const World& world, const Vec2& centr
     const uint8_t cls = ssc_class(o.cls);
     const size_t slot = cls == kIgnore ? static_cast<size_t>(Empty) : cls;
     for (const SolidPart& part : obstacle_solid(o, world.obstacle_offset(static_cast<int>(i)), tree)) {
+      // Shares of the voxel's part above the ground, so that the ground layer
+      // (half below z = 0 by default) is judged like the layers above it.
       for (int z = 0; z < spec.nz; ++z) {
         const double z0 = spec.z_min + z * v;
-        layer_share[static_cast<size_t>(z)] = overlap(part.z_lo, part.z_hi, z0, z0 + v) / v;
+        const double above = overlap(0.0, kAboveAll, z0, z0 + v);
+        layer_share[static_cast<size_t>(z)] = above > 0.0 ? overlap(part.z_lo, part.z_hi, z0, z0 + v) / above : 0.0;
       }
       Vec2 lo, hi;
       footprint_bounds(part.footprint, lo, hi);
@@ -75,7 +80,7 @@ std::vector<uint8_t> semantic_ground_truth(const World& world, const Vec2& centr
   const Vec2& bmax = world.scenario().bounds_max;
   for (int z = 0; z < spec.nz; ++z) {
     const double z0 = spec.z_min + z * v;
-    const double ground_share = overlap(-1e300, 0.0, z0, z0 + v) / v;
+    const double ground_share = overlap(-kAboveAll, 0.0, z0, z0 + v) / v;
     for (int y = 0; y < spec.ny; ++y)
       for (int x = 0; x < spec.nx; ++x) {
         const size_t idx = spec.index(x, y, z);

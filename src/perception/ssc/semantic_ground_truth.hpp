@@ -3,9 +3,10 @@
 // obstacles the sensor cannot see).
 //
 // Rule, per voxel: each obstacle's solid (world/obstacle_solid.hpp, at its
-// current position) fills a share of the voxel, estimated with
-// `samples` x `samples` footprint samples per column times the exact overlap
-// of its height interval with the voxel's; shares of one class add up. The
+// current position) fills a share of the voxel's part above the ground,
+// estimated with `samples` x `samples` footprint samples per column times the
+// exact overlap of its height interval with the voxel's; shares of one class
+// add up. The
 // voxel takes the obstacle class of largest share when that share is at least
 // `min_fill` (the inside of a solid is its class, as the sensor cannot tell
 // otherwise); else Ground when the part below the ground plane z = 0 is at

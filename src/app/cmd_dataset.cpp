@@ -1,0 +1,77 @@
+// `ranav dataset --scenes N --out DIR [--seed S] [--poses-per-scene K]
+// [--set block.key=value]...`: generates procedural urban scenes and one SSC
+// frame per sensor pose (perception/ssc/dataset_generator.hpp), writes the
+// dataset folder atomically, and prints the generation speed and the `raw`
+// row (the scan without completion) of what it wrote.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "app/cli.hpp"
+#include "app/trial_args.hpp"
+#include "common/error.hpp"
+#include "common/params.hpp"
+#include "perception/ssc/dataset_generator.hpp"
+#include "perception/ssc/raw_baseline.hpp"
+#include "perception/ssc/ssc_dataset.hpp"
+#include "sim/thread_cpu_clock.hpp"
+
+namespace ranav {
+
+namespace {
+
+/// `block.key=value` strings as {"block": {"key": value}}.
+nlohmann::json sets_to_json(const std::vector<std::string>& sets) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const std::string& s : sets) {
+    const size_t eq = s.find('='), dot = s.find('.');
+    if (eq == std::string::npos || dot == std::string::npos || dot > eq || dot == 0 || dot + 1 == eq)
+      throw InputError("--set " + s + ": expected block.key=value (blocks: ssc, lidar3d, tree, gt, scene, pose)");
+    j[s.substr(0, dot)][s.substr(dot + 1, eq - dot - 1)] = parse_set_value(s.substr(eq + 1));
+  }
+  return j;
+}
+
+}  // namespace
+
+void register_dataset(CLI::App& app, int& exit_code) {
+  struct Args {
+    int scenes = 0;
+    int poses = 10;
+    uint64_t seed = 1;
+    std::string out;
+    std::vector<std::string> sets;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand(
+      "dataset", "Generate a semantic scene completion dataset: procedural urban scenes, a 3-D LiDAR scan per "
+                 "sensor pose, voxelised inputs and complete semantic labels");
+  cmd->add_option("--scenes", args->scenes, "Number of scenes")->required()->check(CLI::Range(1, 1000000));
+  cmd->add_option("--poses-per-scene", args->poses, "Sensor poses (frames) per scene")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Master seed (same seed and parameters, same bytes)")->capture_default_str();
+  cmd->add_option("--out", args->out, "Dataset folder (replaced atomically when it holds a dataset)")->required();
+  cmd->add_option("--set", args->sets,
+                  "Override a parameter: block.key=value with block ssc (grid), lidar3d, tree, gt, scene or pose, "
+                  "e.g. ssc.voxel_m=0.2 or scene.trees_max=20 (repeatable)");
+  cmd->callback([args, &exit_code] {
+    ssc::DatasetParams params;
+    params.apply(sets_to_json(args->sets), "--set");
+    const nlohmann::json provenance = {{"command", joined_command_line()}};
+    const double t0 = thread_cpu_seconds();
+    const ssc::DatasetStats stats =
+        ssc::generate_dataset(params, args->scenes, args->poses, args->seed, args->out, provenance);
+    const double cpu_s = thread_cpu_seconds() - t0;
+    const SscConfusion raw = ssc::evaluate_raw(ssc::SscDataset::open(args->out));
+    std::printf("wrote %zu frames of %zu scenes to %s\n", stats.frames, stats.scenes, args->out.c_str());
+    std::printf("generation: %.2f s CPU, %.1f frames/s (one thread, writing included)\n", cpu_s,
+                cpu_s > 0.0 ? static_cast<double>(stats.frames) / cpu_s : 0.0);
+    std::printf("raw scan without completion: IoU %.2f, precision %.2f, recall %.2f, mIoU %.2f (%%)\n",
+                100.0 * raw.completion_iou(), 100.0 * raw.completion_precision(), 100.0 * raw.completion_recall(),
+                100.0 * raw.miou());
+    exit_code = 0;
+  });
+}
+
+}  // namespace ranav
