@@ -1,5 +1,6 @@
 // `ranav render RESULTS_DIR --trial SCENARIO:PLANNER:INDEX [--top] [--3d]
-// [--video] [--out DIR]` and `ranav render RESULTS_DIR --charts`: pictures of
+// [--video] [--out DIR]`, `ranav render RESULTS_DIR --charts` and `ranav
+// render RESULTS_DIR --paper-figures`: pictures of
 // a results folder. Trials are re-simulated from provenance.json (resolved
 // scenarios, master seed); the re-simulated trajectory_hash must equal the
 // record's.
@@ -15,6 +16,7 @@
 #include "metrics/results_io.hpp"
 #include "metrics/summary.hpp"
 #include "render/charts.hpp"
+#include "render/paper_figures.hpp"
 #include "render/results_folder.hpp"
 #include "render/scene3d.hpp"
 #include "render/top_down.hpp"
@@ -30,6 +32,7 @@ struct RenderArgs {
   std::string dir;
   std::vector<std::string> trials;
   bool top = false, three_d = false, video = false, charts = false, trace = false, png_frames = false;
+  bool paper_figures = false, video_3d = false;
   std::string compare;
   std::string params;
   double time = -1.0;
@@ -125,7 +128,7 @@ void render_trial(const ResultsFolder& folder, const TrialKey& key, const Render
   const std::string stem =
       (fs::path(args.out) / (key.scenario + "_" + key.planner + "_" + std::to_string(key.index))).string();
   const size_t frame = args.time >= 0.0 ? trace.frame_at(args.time) : trace.frames.size() - 1;
-  const bool none = !args.top && !args.three_d && !args.video && !args.trace;
+  const bool none = !args.top && !args.three_d && !args.video && !args.video_3d && !args.trace;
   if (args.top || none) {
     Stopwatch a;
     write_png(stem + "_top.png", render_top_down_trial(trace, params), a);
@@ -139,9 +142,12 @@ void render_trial(const ResultsFolder& folder, const TrialKey& key, const Render
     Stopwatch b;
     write_png(stem + "_3d_chase.png", render_3d(*ctx, {&trace}, frame, Camera3D::Chase, params), b);
   }
-  if (args.video) {
+  if (args.video || args.video_3d) {
     Stopwatch sw;
-    const VideoResult vr = write_top_down_video(trace, stem + "_top", params, args.png_frames);
+    const bool with_3d = args.video_3d || args.three_d;
+    const VideoResult vr = write_trial_video(trace, stem + (with_3d ? "_top_3d" : "_top"), params,
+                                             with_3d ? VideoLayout::TopDownAnd3D : VideoLayout::TopDown,
+                                             args.png_frames);
     std::cout << "wrote " << vr.path << " (" << vr.frames << " frames" << (vr.png_sequence ? ", PNG sequence" : "")
               << ", " << static_cast<long>(sw.ms()) << " ms)\n";
   }
@@ -167,6 +173,20 @@ void render_trial(const ResultsFolder& folder, const TrialKey& key, const Render
   }
 }
 
+void render_paper_figures(const ResultsFolder& folder, const std::string& out, const RenderParams& params) {
+  for (const PaperFigures& f : write_all_paper_figures(folder, out, params)) {
+    std::cout << f.scenario << ": trial " << f.choice.trial << " (" << f.choice.rule << ");";
+    for (const auto& p : f.planners) {
+      std::cout << " " << p.planner << " " << to_string(p.outcome);
+      if (!p.collided_with.empty()) std::cout << " with " << p.collided_with;
+      std::cout << " (re-simulated in " << static_cast<long>(p.resimulate_ms) << " ms);";
+    }
+    std::cout << "\n  wrote " << (fs::path(out) / f.top_png).string() << " (" << static_cast<long>(f.top_ms)
+              << " ms)\n  wrote " << (fs::path(out) / f.overview_png).string() << " ("
+              << static_cast<long>(f.overview_ms) << " ms)\n";
+  }
+}
+
 }  // namespace
 
 void register_render(CLI::App& app, int& exit_code) {
@@ -176,23 +196,29 @@ void register_render(CLI::App& app, int& exit_code) {
   cmd->add_option("--trial", args->trials, "SCENARIO:PLANNER:INDEX (repeatable)");
   cmd->add_flag("--top", args->top, "Top-down PNGs: the whole trial and one frame (default)");
   cmd->add_flag("--3d", args->three_d, "3-D PNGs: overview and chase camera");
-  cmd->add_flag("--video", args->video, "Top-down video (MJPG AVI, else PNG frames)");
+  cmd->add_flag("--video", args->video, "Top-down video (MJPG AVI, else PNG frames); with --3d as --video-3d");
+  cmd->add_flag("--video-3d", args->video_3d,
+                "Video of the top-down view with the 3-D view beside it (render-set video_3d_camera)");
   cmd->add_flag("--png-frames", args->png_frames, "Write the video as PNG frames even if AVI works");
   cmd->add_flag("--trace", args->trace, "Write the re-simulated trace as JSON lines");
   cmd->add_flag("--charts", args->charts, "Charts: success rates, planning times, sweep heat maps");
+  cmd->add_flag("--paper-figures", args->paper_figures,
+                "Per scene: ranav and ego on one trial (see render/paper_figures.hpp), top-down and 3-D PNG");
   cmd->add_option("--compare", args->compare, "Other planners on the same trial, for comparison figures (a,b,...)");
   cmd->add_option("--params", args->params, "Swept values (JSON object) choosing the variant of a sweep");
   cmd->add_option("--time", args->time, "Time (s) of the frame images (default: the end)");
   cmd->add_option("--render-set", args->render_sets, "Renderer setting KEY=VALUE (see render_params.hpp)");
   cmd->add_option("--out", args->out, "Output folder (default RESULTS/render)");
   cmd->callback([args, &exit_code] {
-    if (args->trials.empty() && !args->charts) throw InputError("render: give --trial and/or --charts");
+    if (args->trials.empty() && !args->charts && !args->paper_figures)
+      throw InputError("render: give --trial, --charts and/or --paper-figures");
     const RenderParams params = render_params(args->render_sets);
     if (args->out.empty()) args->out = (fs::path(args->dir) / "render").string();
     const ResultsFolder folder = read_results_folder(args->dir);
     ensure_directory(args->out);
     try {
       for (const auto& t : args->trials) render_trial(folder, parse_trial_key(t), *args, params);
+      if (args->paper_figures) render_paper_figures(folder, args->out, params);
     } catch (const DeterminismError& e) {
       std::cerr << "ranav render: " << e.what() << "\n";
       exit_code = 1;

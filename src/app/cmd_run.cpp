@@ -2,6 +2,7 @@
 #include <memory>
 
 #include "app/cli.hpp"
+#include "app/render_failures_option.hpp"
 #include "app/trial_args.hpp"
 
 namespace ranav {
@@ -11,6 +12,7 @@ void register_run(CLI::App& app, int& exit_code) {
     std::string scenario;
     std::string planner = "straight";
     TrialArgs trial;
+    RenderFailuresOption render_failures;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("run", "Fly one planner through trials of one scenario");
@@ -18,9 +20,11 @@ void register_run(CLI::App& app, int& exit_code) {
   cmd->add_option("--planner,-p", args->planner, "Planner name (see `ranav planners`)")
       ->capture_default_str();
   add_trial_options(cmd, args->trial, "results/runs/latest");
+  add_render_failures_option(cmd, args->render_failures);
   cmd->callback([args, &exit_code] {
     const auto variants = load_variants({args->scenario}, args->trial.sets, {});
     exit_code = run_and_report(variants, {args->planner}, args->trial, {{"command", "run"}});
+    if (exit_code == 0) exit_code = render_failures_if_asked(args->render_failures, args->trial.out);
   });
 }
 
