@@ -39,10 +39,13 @@ LocalOccupancyMap::LocalOccupancyMap(const OccupancyParams& params) : params_(pa
   inflated_ = Grid2D<uint8_t>(cells_, cells_, params_.resolution, Vec2::Zero(), kFree);
   const int r = static_cast<int>(std::ceil(params_.inflation_m / params_.resolution));
   const double r2 = params_.inflation_m * params_.inflation_m;
-  for (int dy = -r; dy <= r; ++dy)
-    for (int dx = -r; dx <= r; ++dx)
-      if ((dx * dx + dy * dy) * params_.resolution * params_.resolution <= r2 + 1e-12)
-        disk_.push_back({dx, dy});
+  // The disk test holds for |dx| up to a bound per row: store each row's bound.
+  for (int dy = -r; dy <= r; ++dy) {
+    int half = -1;
+    for (int dx = 0; dx <= r; ++dx)
+      if ((dx * dx + dy * dy) * params_.resolution * params_.resolution <= r2 + 1e-12) half = dx;
+    if (half >= 0) disk_rows_.push_back({dy, half});
+  }
 }
 
 void LocalOccupancyMap::recenter(const Vec2& center) {
@@ -54,16 +57,14 @@ void LocalOccupancyMap::recenter(const Vec2& center) {
   Grid2D<float> lo(cells_, cells_, res, origin, 0.0f);
   Grid2D<uint8_t> ob(cells_, cells_, res, origin, 0);
   if (placed_) {
+    // Cell (x, y) of the new window is cell (x + dx, y + dy) of the old one:
+    // each kept row is one contiguous run.
     const int dx = lx - lattice_x_, dy = ly - lattice_y_;
-    for (int y = 0; y < cells_; ++y) {
-      const int oy = y + dy;
-      if (oy < 0 || oy >= cells_) continue;
-      for (int x = 0; x < cells_; ++x) {
-        const int ox = x + dx;
-        if (ox < 0 || ox >= cells_) continue;
-        lo(x, y) = logodds_(ox, oy);
-        ob(x, y) = observed_(ox, oy);
-      }
+    const int x0 = std::max(0, -dx), x1 = std::min(cells_, cells_ - dx);
+    for (int y = std::max(0, -dy); y < std::min(cells_, cells_ - dy) && x0 < x1; ++y) {
+      const size_t to = lo.index(x0, y), from = logodds_.index(x0 + dx, y + dy);
+      std::copy_n(logodds_.data().begin() + from, x1 - x0, lo.data().begin() + to);
+      std::copy_n(observed_.data().begin() + from, x1 - x0, ob.data().begin() + to);
     }
   }
   logodds_ = std::move(lo);
@@ -123,11 +124,11 @@ void LocalOccupancyMap::integrate_accumulate(const Scan& scan) {
 void LocalOccupancyMap::integrate_ego(const Scan& scan) {
   const Cell lo = logodds_.world_to_cell(scan.origin - Vec2::Constant(params_.ego_box_half_m));
   const Cell hi = logodds_.world_to_cell(scan.origin + Vec2::Constant(params_.ego_box_half_m));
-  for (int y = std::max(0, lo.y); y <= std::min(cells_ - 1, hi.y); ++y)
-    for (int x = std::max(0, lo.x); x <= std::min(cells_ - 1, hi.x); ++x) {
-      logodds_(x, y) = 0.0f;
-      observed_(x, y) = 0;
-    }
+  const int x0 = std::max(0, lo.x), x1 = std::min(cells_ - 1, hi.x);
+  for (int y = std::max(0, lo.y); y <= std::min(cells_ - 1, hi.y) && x0 <= x1; ++y) {
+    std::fill_n(logodds_.data().begin() + logodds_.index(x0, y), x1 - x0 + 1, 0.0f);
+    std::fill_n(observed_.data().begin() + observed_.index(x0, y), x1 - x0 + 1, uint8_t{0});
+  }
   for (const ScanRay& ray : scan.rays) {
     if (!ray.hit) continue;
     const Cell c = logodds_.world_to_cell(ray.point);
@@ -139,12 +140,18 @@ void LocalOccupancyMap::integrate_ego(const Scan& scan) {
 
 void LocalOccupancyMap::rebuild_inflation() {
   inflated_.fill(kFree);
+  const float* l = logodds_.data().data();
+  uint8_t* out = inflated_.data().data();
   for (int y = 0; y < cells_; ++y)
     for (int x = 0; x < cells_; ++x) {
-      if (!(logodds_(x, y) > params_.l_occupied)) continue;
-      for (const Cell& o : disk_) {
-        const int ix = x + o.x, iy = y + o.y;
-        if (inflated_.in_bounds(ix, iy)) inflated_(ix, iy) = kOccupied;
+      if (!(l[static_cast<size_t>(y) * cells_ + x] > params_.l_occupied)) continue;
+      // The disk, row by row, clipped to the window.
+      for (const DiskRow& row : disk_rows_) {
+        const int iy = y + row.dy;
+        if (iy < 0 || iy >= cells_) continue;
+        const int ix0 = std::max(0, x - row.half), ix1 = std::min(cells_ - 1, x + row.half);
+        std::fill(out + static_cast<size_t>(iy) * cells_ + ix0, out + static_cast<size_t>(iy) * cells_ + ix1 + 1,
+                  kOccupied);
       }
     }
 }

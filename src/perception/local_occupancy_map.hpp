@@ -75,7 +75,11 @@ class LocalOccupancyMap {
   Grid2D<float> logodds_;
   Grid2D<uint8_t> observed_;
   Grid2D<uint8_t> inflated_;
-  std::vector<Cell> disk_;  // inflation stencil
+  struct DiskRow {
+    int dy;    // row offset of the inflation disk
+    int half;  // the row's cells run from -half to +half
+  };
+  std::vector<DiskRow> disk_rows_;  // inflation stencil, row by row
 };
 
 }  // namespace ranav

@@ -91,12 +91,15 @@ RiskSnapshot WorldModel::risk_snapshot(const Vec2& a, const Vec2& b) const {
   const Vec2 origin = g.origin() + Vec2(lo.x, lo.y) * g.resolution();
   snap.occupancy = OccupancyGrid(w, h, g.resolution(), origin, 0);
   for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) snap.occupancy(x, y) = g(lo.x + x, lo.y + y);
+    std::copy_n(g.data().begin() + g.index(lo.x, lo.y + y), w, snap.occupancy.data().begin() + snap.occupancy.index(0, y));
   RiskParams rp = params_.risk;
   rp.resolution = g.resolution();
   snap.risk = RiskGridMap(w, h, g.resolution(), origin, rp);
+  // All sources rasterised at once: the same sums in the same order as adding
+  // them one by one, without recomputing the cells where their windows overlap.
+  std::vector<RiskSource> sources;
   for (const PerceivedObject& o : objects()) {
-    snap.risk.add_source(risk_source_of(o));
+    sources.push_back(risk_source_of(o));
     if (o.type == PerceivedType::II_Moving) snap.dynamic.push_back({o.position, o.velocity});
     // Jr keeps the trajectory away from every object that moves or may start
     // moving: Type II at its predicted positions, Type III where it stands.
@@ -110,9 +113,10 @@ RiskSnapshot WorldModel::risk_snapshot(const Vec2& a, const Vec2& b) const {
       s.half_extent = Vec2(params_.occlusion_sigma_m, params_.occlusion_sigma_m);
       s.cls = SemanticClass::Person;  // what may step out of the shadow
       s.type = ObstacleType::III_TemporarilyStatic;
-      snap.risk.add_source(s);
+      sources.push_back(s);
     }
   }
+  snap.risk.add_sources(sources);
   return snap;
 }
 
