@@ -100,14 +100,19 @@ PlanResult GridPlanner::plan(const PlannerInput& in) {
   if (escaped && !escape(start)) return fail(Status::Failed, "no free cell near the robot");
 
   const GridPath path = search(map_->plan_grid(), start, goal_cell_);
+  const auto searched = [](PlanResult r) {
+    r.planned = true;
+    return r;
+  };
   if (path.status == SearchStatus::NoPath) {
     if (new_scan && !escaped) ++no_path_scans_;
     if (no_path_scans_ >= params_.infeasible_scans)
-      return fail(Status::Infeasible,
-                  "no path to the goal on " + std::to_string(no_path_scans_) + " consecutive scans");
-    return fail(Status::Failed, "no path to the goal");
+      return searched(fail(Status::Infeasible,
+                           "no path to the goal on " + std::to_string(no_path_scans_) + " consecutive scans"));
+    return searched(fail(Status::Failed, "no path to the goal"));
   }
-  if (path.status != SearchStatus::Found) return fail(Status::Failed, "search stopped by its expansion cap");
+  if (path.status != SearchStatus::Found)
+    return searched(fail(Status::Failed, "search stopped by its expansion cap"));
   no_path_scans_ = 0;
 
   // Robot position, the way out of the inflation if any, the cell centres
@@ -123,6 +128,7 @@ PlanResult GridPlanner::plan(const PlannerInput& in) {
   PlanResult r;
   r.status = Status::Ok;
   r.trajectory = current_;
+  r.planned = true;
   return r;
 }
 

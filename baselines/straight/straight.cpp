@@ -17,6 +17,7 @@ PlanResult StraightPlanner::plan(const PlannerInput& in) {
   if (planned_) return r;  // Keep
   planned_ = true;
   r.status = PlanResult::Status::Ok;
+  r.planned = true;
   r.trajectory = std::make_shared<TrapezoidalLine>(in.state.p, in.goal, in.t,
                                                    params_.speed_fraction * in.limits.v_max,
                                                    params_.accel_fraction * in.limits.a_max);

@@ -19,6 +19,7 @@ int run_cli(int argc, char** argv) {
   register_validate(app, exit_code);
   register_run(app, exit_code);
   register_bench(app, exit_code);
+  register_plantime(app, exit_code);
   register_planners(app, exit_code);
   register_path(app, exit_code);
   register_sweep(app, exit_code);

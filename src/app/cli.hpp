@@ -13,6 +13,7 @@ int run_cli(int argc, char** argv);
 void register_validate(CLI::App& app, int& exit_code);
 void register_run(CLI::App& app, int& exit_code);
 void register_bench(CLI::App& app, int& exit_code);
+void register_plantime(CLI::App& app, int& exit_code);
 void register_planners(CLI::App& app, int& exit_code);
 void register_path(CLI::App& app, int& exit_code);
 void register_sweep(CLI::App& app, int& exit_code);

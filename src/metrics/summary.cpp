@@ -23,6 +23,14 @@ std::string fmt(double v, int digits) {
   return buf;
 }
 
+// A record's replan_ms_samples (absent in records written before they existed).
+void append_replan_samples(const TrialRecord& r, std::vector<double>& out) {
+  auto it = r.extra.find("replan_ms_samples");
+  if (it == r.extra.end() || !it->is_array()) return;
+  for (const auto& v : *it)
+    if (v.is_number()) out.push_back(v.get<double>());
+}
+
 std::string csv_cell(const nlohmann::json& v) {
   std::string s = v.is_string() ? v.get<std::string>() : v.dump();
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
@@ -49,7 +57,7 @@ std::vector<SummaryRow> summarize(const std::vector<TrialRecord>& records) {
     row.planner = std::get<1>(key);
     row.params = params_of(*recs.front());
     row.trials = static_cast<int>(recs.size());
-    std::vector<double> samples;
+    std::vector<double> samples, replan_samples;
     double flight_sum = 0, length_sum = 0, clearance_sum = 0, replans_sum = 0, plan_sum = 0;
     std::map<int, const TrialRecord*> by_trial;
     for (const TrialRecord* r : recs) {
@@ -65,6 +73,7 @@ std::vector<SummaryRow> summarize(const std::vector<TrialRecord>& records) {
       length_sum += r->path_length_m;
       clearance_sum += r->min_clearance_m;
       replans_sum += r->replans;
+      append_replan_samples(*r, replan_samples);
       for (double s : r->plan_ms_samples) {
         samples.push_back(s);
         plan_sum += s;
@@ -92,6 +101,16 @@ std::vector<SummaryRow> summarize(const std::vector<TrialRecord>& records) {
       row.plan_ms_p99 = percentile(samples, 99);
       row.plan_ms_max = percentile(samples, 100);
     }
+    row.replan_calls = static_cast<int>(replan_samples.size());
+    if (!replan_samples.empty()) {
+      double sum = 0.0;
+      for (double s : replan_samples) sum += s;
+      row.replan_ms_mean = sum / replan_samples.size();
+      row.replan_ms_p50 = percentile(replan_samples, 50);
+      row.replan_ms_p90 = percentile(replan_samples, 90);
+      row.replan_ms_p99 = percentile(replan_samples, 99);
+      row.replan_ms_max = percentile(replan_samples, 100);
+    }
     rows.push_back(std::move(row));
   }
   return rows;
@@ -107,6 +126,7 @@ std::string summary_csv(const std::vector<SummaryRow>& rows) {
   os << ",trials,success,collision,timeout,failure,error,crash,success_rate,success_ci_low,"
         "success_ci_high,flight_s_mean,flight_s_n,path_length_m_mean,min_clearance_m_mean,"
         "replans_mean,plan_calls,plan_ms_mean,plan_ms_p50,plan_ms_p90,plan_ms_p99,plan_ms_max,"
+        "replan_calls,replan_ms_mean,replan_ms_p50,replan_ms_p90,replan_ms_p99,replan_ms_max,"
         "failed_trials\n";
   for (const auto& r : rows) {
     os << csv_cell(r.scenario) << "," << csv_cell(r.planner);
@@ -120,7 +140,9 @@ std::string summary_csv(const std::vector<SummaryRow>& rows) {
        << "," << fmt(r.min_clearance_m_mean, 3) << "," << fmt(r.replans_mean, 2) << ","
        << r.plan_calls << "," << fmt(r.plan_ms_mean, 4) << "," << fmt(r.plan_ms_p50, 4) << ","
        << fmt(r.plan_ms_p90, 4) << "," << fmt(r.plan_ms_p99, 4) << "," << fmt(r.plan_ms_max, 4)
-       << "," << failed << "\n";
+       << "," << r.replan_calls << "," << fmt(r.replan_ms_mean, 4) << "," << fmt(r.replan_ms_p50, 4)
+       << "," << fmt(r.replan_ms_p90, 4) << "," << fmt(r.replan_ms_p99, 4) << ","
+       << fmt(r.replan_ms_max, 4) << "," << failed << "\n";
   }
   return os.str();
 }
@@ -139,9 +161,9 @@ std::string pct(double x) { return fmt(100.0 * x, 1); }
 std::string summary_text_table(const std::vector<SummaryRow>& rows) {
   std::ostringstream os;
   char line[512];
-  std::snprintf(line, sizeof line, "%-24s %-14s %5s %5s %5s %5s %5s %5s %5s  %-22s %9s %9s %9s\n",
+  std::snprintf(line, sizeof line, "%-24s %-14s %5s %5s %5s %5s %5s %5s %5s  %-22s %9s %10s %10s\n",
                 "scenario", "planner", "n", "succ", "coll", "tout", "fail", "err", "crash",
-                "success % [95% CI]", "flight_s", "plan_p50", "plan_p99");
+                "success % [95% CI]", "flight_s", "replan_p50", "replan_p99");
   os << line;
   for (const auto& r : rows) {
     std::string name = r.planner;
@@ -149,9 +171,10 @@ std::string summary_text_table(const std::vector<SummaryRow>& rows) {
     if (!pl.empty()) name += " " + pl;
     const std::string rate = pct(r.success_rate) + " [" + pct(r.success_ci_low) + ", " +
                              pct(r.success_ci_high) + "]";
-    std::snprintf(line, sizeof line, "%-24s %-14s %5d %5d %5d %5d %5d %5d %5d  %-22s %9.2f %9.3f %9.3f\n",
+    std::snprintf(line, sizeof line, "%-24s %-14s %5d %5d %5d %5d %5d %5d %5d  %-22s %9.2f %10.3f %10.3f\n",
                   r.scenario.c_str(), name.c_str(), r.trials, r.success, r.collision, r.timeout,
-                  r.failure, r.error, r.crash, rate.c_str(), r.flight_s_mean, r.plan_ms_p50, r.plan_ms_p99);
+                  r.failure, r.error, r.crash, rate.c_str(), r.flight_s_mean, r.replan_ms_p50,
+                  r.replan_ms_p99);
     os << line;
   }
   return os.str();
@@ -160,7 +183,7 @@ std::string summary_text_table(const std::vector<SummaryRow>& rows) {
 std::string summary_markdown_table(const std::vector<SummaryRow>& rows) {
   std::ostringstream os;
   os << "| scenario | planner | trials | success rate [Wilson 95 %] | collision | timeout | "
-        "failure | error | crash | planning time p50 / p99 (ms) | flight time (s, n) |\n";
+        "failure | error | crash | planning time per plan p50 / p99 (ms) | flight time (s, n) |\n";
   os << "|---|---|---:|---|---:|---:|---:|---:|---:|---|---|\n";
   for (const auto& r : rows) {
     std::string name = r.planner;
@@ -169,7 +192,7 @@ std::string summary_markdown_table(const std::vector<SummaryRow>& rows) {
     os << "| " << r.scenario << " | " << name << " | " << r.trials << " | " << pct(r.success_rate)
        << " % [" << pct(r.success_ci_low) << ", " << pct(r.success_ci_high) << "] | "
        << r.collision << " | " << r.timeout << " | " << r.failure << " | " << r.error << " | " << r.crash << " | "
-       << fmt(r.plan_ms_p50, 3) << " / " << fmt(r.plan_ms_p99, 3) << " | "
+       << fmt(r.replan_ms_p50, 3) << " / " << fmt(r.replan_ms_p99, 3) << " | "
        << (r.flight_s_n > 0 ? fmt(r.flight_s_mean, 2) : std::string("–")) << " (" << r.flight_s_n
        << ") |\n";
   }

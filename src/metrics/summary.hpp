@@ -24,6 +24,11 @@ struct SummaryRow {
   int plan_calls = 0;  // pooled over all trials
   double plan_ms_mean = 0.0, plan_ms_p50 = 0.0, plan_ms_p90 = 0.0, plan_ms_p99 = 0.0,
          plan_ms_max = 0.0;
+  /// The calls that ran a search or an optimisation (record field
+  /// replan_ms_samples), pooled: the planning time of the papers' tables.
+  int replan_calls = 0;
+  double replan_ms_mean = 0.0, replan_ms_p50 = 0.0, replan_ms_p90 = 0.0, replan_ms_p99 = 0.0,
+         replan_ms_max = 0.0;
   std::vector<int> failed_trials;  // trial indices whose outcome is not success
 };
 

@@ -91,6 +91,7 @@ PlanResult LocalPlanner::ok() {
 
 bool LocalPlanner::make_plan(double t, const TrajectoryPoint& start, bool replan,
                              std::string& why) {
+  planned_ = true;
   const Vec2 target = local_target(start.p);
   Vec2 target_vel = Vec2::Zero();
   const double brake = limits_.v_max * limits_.v_max / (2.0 * limits_.a_max);
@@ -142,6 +143,13 @@ bool LocalPlanner::make_plan(double t, const TrajectoryPoint& start, bool replan
 }
 
 PlanResult LocalPlanner::plan(const PlannerInput& in) {
+  planned_ = false;
+  PlanResult r = step(in);
+  r.planned = planned_;
+  return r;
+}
+
+PlanResult LocalPlanner::step(const PlannerInput& in) {
   if (!world_) reset(in.state, in.goal, in.limits);
   if (in.scan && in.scan->t != last_scan_t_) {
     world_->update(*in.scan);

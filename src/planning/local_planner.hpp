@@ -82,6 +82,8 @@ class LocalPlanner : public Planner {
   /// Front end + back-end from `start` at time t; stores the result in traj_.
   bool make_plan(double t, const TrajectoryPoint& start, bool replan, std::string& why);
   PlanResult ok();
+  /// One FSM step; plan() adds whether it called make_plan().
+  PlanResult step(const PlannerInput& in);
 
   LocalPlannerParams params_;
   LocalPlannerVariant variant_;
@@ -96,6 +98,7 @@ class LocalPlanner : public Planner {
   double last_scan_t_ = -1.0;
   double next_safety_t_ = 0.0;
   double best_goal_dist_ = 0.0, best_goal_time_ = 0.0;
+  bool planned_ = false;  // make_plan() ran in the current call
 };
 
 }  // namespace ranav

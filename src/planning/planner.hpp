@@ -52,6 +52,10 @@ struct PlanResult {
   Status status = Status::Keep;
   TrajectoryPtr trajectory;
   std::string message;
+  /// The call ran a search or an optimisation (a front end, a back end),
+  /// whether or not it succeeded; false for the calls that only checked the
+  /// current trajectory or integrated a scan. Selects the replan_ms samples.
+  bool planned = false;
 };
 
 /// A planning method. One instance flies one trial; it keeps its own state

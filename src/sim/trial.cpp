@@ -107,6 +107,7 @@ class TrialRun {
   double path_length_ = 0.0;
   double min_clearance_ = std::numeric_limits<double>::infinity();
   std::vector<double> plan_ms_;
+  std::vector<double> replan_ms_;  // the calls that ran a search or an optimisation
   PerceptionMeasure perception_measure_;
   double measured_scan_t_ = -1.0;
   bool ended_ = false;
@@ -138,6 +139,7 @@ void TrialRun::plan(const RobotState& st) {
   const double cpu0 = thread_cpu_seconds();
   PlanResult r = planner_->plan(in);
   plan_ms_.push_back((thread_cpu_seconds() - cpu0) * 1e3);
+  if (r.planned) replan_ms_.push_back(plan_ms_.back());
   ++rec_.plan_calls;
   measure_perception();
   switch (r.status) {
@@ -278,6 +280,17 @@ void TrialRun::summarise() {
     rec_.plan_ms_p99 = percentile(plan_ms_, 99);
     rec_.plan_ms_max = *std::max_element(plan_ms_.begin(), plan_ms_.end());
   }
+  // The calls that planned, without the execution checks that only looked at
+  // the trajectory: the figure the papers report as planning time.
+  rec_.extra["replan_calls"] = static_cast<int>(replan_ms_.size());
+  const bool any = !replan_ms_.empty();
+  rec_.extra["replan_ms_mean"] =
+      any ? std::accumulate(replan_ms_.begin(), replan_ms_.end(), 0.0) / static_cast<double>(replan_ms_.size()) : 0.0;
+  rec_.extra["replan_ms_p50"] = percentile(replan_ms_, 50);
+  rec_.extra["replan_ms_p90"] = percentile(replan_ms_, 90);
+  rec_.extra["replan_ms_p99"] = percentile(replan_ms_, 99);
+  rec_.extra["replan_ms_max"] = percentile(replan_ms_, 100);
+  rec_.extra["replan_ms_samples"] = replan_ms_;
 }
 
 }  // namespace
