@@ -18,7 +18,8 @@
 //              LEB128 varint length >= 1; lengths sum to V)
 //     footer  u64 offset of each record (from the file start), then
 //             u64 frame count, u64 offset of the offset table, "RNVSSEND".
-// A frame is about 1/8 + 1/8 of V bytes plus its runs (≈ 1.5-3 KB at 64x64x8).
+// A frame is V/8 bytes per bit channel plus its runs: about 12 KB at
+// 64x64x8 with the free channel (200 frames of `ranav dataset`: 2.4 MB).
 #pragma once
 #include <cstdint>
 #include <memory>
