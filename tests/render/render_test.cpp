@@ -255,3 +255,43 @@ TEST_CASE("success-rate chart: bar heights follow the rates", "[render][charts]"
   CHECK(near_bgr(img.at<cv::Vec3b>(y_mid, x_a), planner_bgr(0), 1));
   CHECK_FALSE(near_bgr(img.at<cv::Vec3b>(y_mid, x_b), planner_bgr(1), 1));
 }
+
+TEST_CASE("the video with the 3-D view beside the top-down view: frame count and size", "[render][video]") {
+  RenderParams p;
+  p.show_risk = false;
+  p.px_per_m = 10;
+  p.video_every_frames = 4;
+  p.width_3d = 320;
+  p.height_3d = 200;
+  const TrialTrace t = known_trace(SemanticClass::Vehicle, Vec2(6, 0), Vec2(1, 2), 2, 21);
+  const cv::Size top = top_down_view(t.scenario, p).size();
+  const cv::Size panel = video_3d_panel_size(t, p);
+  CHECK(panel.height == top.height);
+  CHECK(panel.width % 2 == 0);
+  CHECK(std::abs(panel.width - top.height * 320.0 / 200.0) <= 2.0);
+  const cv::Size size = video_frame_size(t, p, VideoLayout::TopDownAnd3D);
+  CHECK(size == cv::Size(top.width + panel.width, top.height));
+  const fs::path d = temp_dir("video3d");
+  const VideoResult r = write_trial_video(t, (d / "v").string(), p, VideoLayout::TopDownAnd3D);
+  CHECK(r.frames == 6);  // 0, 4, ..., 20
+  CHECK(r.frame_size == size);
+  if (!r.png_sequence) {
+    cv::VideoCapture cap(r.path);
+    REQUIRE(cap.isOpened());
+    int n = 0;
+    cv::Mat f;
+    while (cap.read(f)) {
+      CHECK(f.size() == size);
+      ++n;
+    }
+    CHECK(n == 6);
+  }
+  // The right panel is the 3-D view: its top-left corner shows the sky, not the top-down view's white.
+  const VideoResult png = write_trial_video(t, (d / "p").string(), p, VideoLayout::TopDownAnd3D, true);
+  REQUIRE(png.frames == 6);
+  const cv::Mat first = cv::imread(png.path + "/frame_00000.png");
+  REQUIRE(first.size() == size);
+  CHECK(near_bgr(first.at<cv::Vec3b>(2, top.width + 2), cv::Scalar(237, 209, 184), 2));
+  CHECK(first.at<cv::Vec3b>(2, 2) == cv::Vec3b(255, 255, 255));
+  fs::remove_all(d);
+}
