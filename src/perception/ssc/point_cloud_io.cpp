@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -214,7 +215,15 @@ PointCloud read_pcd(const std::string& path) {
     if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z))
       throw InputError(head + "point " + std::to_string(n) + " (byte " + std::to_string(start) + "): coordinate is infinite");
     if (ii >= 0) q.intensity = static_cast<float>(v[static_cast<size_t>(ii)]);
-    if (il >= 0) q.label = static_cast<int32_t>(v[static_cast<size_t>(il)]);
+    if (il >= 0) {
+      // A float or wide integer field declared as the label: cast only what fits (the cast is undefined otherwise).
+      const double label = v[static_cast<size_t>(il)];
+      if (!(label >= std::numeric_limits<int32_t>::min() && label <= std::numeric_limits<int32_t>::max()) ||
+          label != std::floor(label))
+        throw InputError(head + "point " + std::to_string(n) + " (byte " + std::to_string(start) +
+                         "): label is not an int32");
+      q.label = static_cast<int32_t>(label);
+    }
     cloud.points.push_back(q);
   }
   return cloud;
