@@ -154,26 +154,17 @@ void draw_risk(Canvas& c, const std::vector<PerceivedObject>& objects, const Ren
   cv::Mat warp = (cv::Mat_<double>(2, 3) << f, 0, c0.x - p0.x + 0.5 * f - 0.5, 0, f, c0.y - p0.y + 0.5 * f - 0.5);
   cv::Mat q;
   cv::warpAffine(cells, q, warp, cv::Size(p1.x - p0.x, p1.y - p0.y), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
-  // White -> yellow -> red ramp, opacity growing with the risk, as whole-image
-  // operations (a per-pixel loop was the largest cost of a video frame).
-  cv::Mat u, alpha, ramp_g;
-  cv::min(cv::max(q, 0.0), 1.0, u);
-  cv::sqrt(u, alpha);
-  alpha *= kRiskAlpha;
-  alpha.setTo(0.0, u < static_cast<float>(kRiskFloor * rmax / scale));
-  ramp_g = (1.0 - u) * (255.0 * 0.9) + 20.0;
   cv::Mat roi = c.img()(cv::Rect(p0, q.size()));
-  std::vector<cv::Mat> ch;
-  cv::split(roi, ch);
-  const cv::Mat keep = 1.0 - alpha;
-  const cv::Mat heat[3] = {cv::Mat::zeros(u.size(), CV_32F), ramp_g, cv::Mat(u.size(), CV_32F, cv::Scalar(235.0))};
-  for (int k = 0; k < 3; ++k) {
-    cv::Mat f;
-    ch[k].convertTo(f, CV_32F);
-    cv::Mat blended = f.mul(keep) + heat[k].mul(alpha);
-    blended.convertTo(ch[k], CV_8U);
-  }
-  cv::merge(ch, roi);
+  for (int r = 0; r < roi.rows; ++r)
+    for (int col = 0; col < roi.cols; ++col) {
+      const double u = std::clamp(static_cast<double>(q.at<float>(r, col)), 0.0, 1.0);
+      if (u * scale < kRiskFloor * rmax) continue;
+      // White -> yellow -> red ramp, opacity growing with the risk.
+      const cv::Scalar h(0, 255 * (1.0 - u) * 0.9 + 20, 235);
+      const double a = kRiskAlpha * std::sqrt(u);
+      cv::Vec3b& d = roi.at<cv::Vec3b>(r, col);
+      for (int k = 0; k < 3; ++k) d[k] = static_cast<uint8_t>(std::lround(d[k] * (1.0 - a) + h[k] * a));
+    }
   if (!params.show_gradient) return;
   const double step = params.gradient_every_m;
   double gmax = 0.0;
