@@ -11,12 +11,17 @@ namespace ranav {
 void ClusteringParams::describe(ParamTable& t) {
   t.add("cluster_gap_m", gap_m, "largest gap between consecutive points of one object at range 0 (m)", 0.01, 5);
   t.add("cluster_gap_per_m", gap_per_m, "extra gap allowed per metre of range", 0, 1);
+  t.add("cluster_breakpoint_angle_deg", breakpoint_angle_deg,
+        "smallest incidence angle of a surface that still forms one cluster (adaptive breakpoint; 0: off) (deg)", 0, 89);
   t.add("cluster_min_points", min_points, "clusters with fewer hits are dropped", 1, 1000);
   t.add("cluster_label_run_min", label_run_min, "runs of a different label shorter than this are absorbed", 1, 100);
   t.add("cluster_min_circle_radius", min_circle_radius, "smallest radius of a circle-modelled object (m)", 0.01, 10);
   t.add("cluster_max_circle_radius", max_circle_radius, "largest radius of a circle-modelled object (m)", 0.01, 50);
   t.add("cluster_circle_fit_iterations", circle_fit_iterations, "Gauss-Newton steps of the circle fit", 0, 100);
   t.add("vehicle_half_width", vehicle_half_width, "depth prior of a vehicle seen on one face (m)", 0, 10);
+  t.add("box_criterion", box_criterion, "box orientation criterion: closeness (L-shape fitting) or area (minimum area)", {"closeness", "area"});
+  t.add("box_closeness_floor_m", box_closeness_floor_m, "distance floor of the closeness criterion (m)", 1e-4, 10);
+  t.add("vehicle_half_length", vehicle_half_length, "length prior of a tracked vehicle seen in part (m)", 0, 20);
   t.add("box_yaw_step_deg", box_yaw_step_deg, "yaw step of the minimum-area box search (deg)", 0.1, 45);
 }
 
@@ -131,9 +136,10 @@ void fit_circle(const Scan& scan, const ClusteringParams& p, ScanCluster& c) {
 void fit_box(const Scan& scan, const ClusteringParams& p, ScanCluster& c) {
   const double step = deg2rad(p.box_yaw_step_deg);
   const int n_steps = std::max(1, static_cast<int>(std::floor(0.5 * kPi / step)));
-  double best_area = std::numeric_limits<double>::infinity();
   Vec2 best_lo = Vec2::Zero(), best_hi = Vec2::Zero();
   double best_yaw = 0.0;
+  const bool closeness = p.box_criterion == "closeness";
+  double best_score = -std::numeric_limits<double>::infinity();
   for (int k = 0; k < n_steps; ++k) {
     const double yaw = k * step;
     const Vec2 ax = unit(yaw), ay = unit(yaw + 0.5 * kPi);
@@ -145,9 +151,21 @@ void fit_box(const Scan& scan, const ClusteringParams& p, ScanCluster& c) {
       lo = lo.cwiseMin(pr);
       hi = hi.cwiseMax(pr);
     }
-    const double area = (hi.x() - lo.x()) * (hi.y() - lo.y());
-    if (area < best_area - 1e-12) {
-      best_area = area;
+    double score = 0.0;
+    if (closeness) {
+      // Zhang et al. 2017: each point scores 1 / (distance to the nearer of
+      // the two box edges it is closest to, floored at d0).
+      for (int i : c.rays) {
+        const Vec2& q = scan.rays[i].point;
+        const double d1 = std::min(hi.x() - q.dot(ax), q.dot(ax) - lo.x());
+        const double d2 = std::min(hi.y() - q.dot(ay), q.dot(ay) - lo.y());
+        score += 1.0 / std::max(std::min(d1, d2), p.box_closeness_floor_m);
+      }
+    } else {
+      score = -(hi.x() - lo.x()) * (hi.y() - lo.y());
+    }
+    if (score > best_score + 1e-12) {
+      best_score = score;
       best_lo = lo;
       best_hi = hi;
       best_yaw = yaw;
@@ -201,10 +219,18 @@ std::vector<ScanCluster> cluster_scan(const Scan& scan, const ClusteringParams& 
   std::vector<std::vector<int>> groups;
   if (hits.empty()) return {};
 
+  const double spacing = n > 1 ? std::abs(scan.rays[1].angle - scan.rays[0].angle) : 0.0;
+  const double lambda = deg2rad(p.breakpoint_angle_deg);
+  const double breakpoint_factor =
+      lambda > spacing ? std::sin(spacing) / std::sin(lambda - spacing) : 0.0;
   auto joined = [&](int a, int b) {
     const ScanRay& ra = scan.rays[a];
     const ScanRay& rb = scan.rays[b];
-    const double gap = p.gap_m + p.gap_per_m * std::min(ra.range, rb.range);
+    const double r = std::min(ra.range, rb.range);
+    // Consecutive rays (one spacing apart) only: across a missed ray the
+    // breakpoint model does not hold.
+    const bool neighbours = std::abs(a - b) == 1 || std::abs(a - b) == n - 1;
+    const double gap = p.gap_m + std::max(p.gap_per_m * r, neighbours ? r * breakpoint_factor : 0.0);
     return (ra.point - rb.point).norm() <= gap;
   };
 

@@ -9,11 +9,13 @@
 //    radius is half the chord between the first and last point; the centre
 //    is the fixed-radius least-squares circle fit through the points,
 //    started one radius behind the nearest point along the mean bearing.
-//  - vehicle, building, wall: the minimum-area oriented box of the points.
+//  - vehicle, building, wall: the oriented box of the points (closeness
+//    criterion by default, see ClusteringParams::box_criterion).
 //    A vehicle seen on one face gets the depth of `vehicle_half_width`
 //    added away from the sensor; a building keeps the box of its visible
 //    part (its back is unseen).
 #pragma once
+#include <string>
 #include <vector>
 
 #include "common/params.hpp"
@@ -25,13 +27,23 @@ namespace ranav {
 struct ClusteringParams {
   double gap_m = 0.25;             // gap allowed between consecutive points of one object at range 0 (m)
   double gap_per_m = 0.015;        // extra gap per metre of range (rays spread with range)
+  /// Adaptive breakpoint (Borges & Aldon): a surface seen at incidence down to
+  /// this angle to the ray still forms one object; the allowed gap grows with
+  /// r sin(d_theta) / sin(angle - d_theta). 0 disables it.
+  double breakpoint_angle_deg = 10.0;
   int min_points = 2;              // clusters with fewer hits are dropped as noise
   int label_run_min = 3;           // shorter runs of a different label are absorbed (label noise)
   double min_circle_radius = 0.1;  // m, clamp of the circle model's radius
   double max_circle_radius = 2.0;  // m
   int circle_fit_iterations = 8;   // Gauss-Newton steps of the circle fit
   double vehicle_half_width = 0.9; // m, depth prior of a vehicle seen on one face
-  double box_yaw_step_deg = 1.0;   // angular step of the minimum-area box search
+  double vehicle_half_length = 2.1; // m, length prior of a vehicle's box shape memory (ScanTracker)
+  double box_yaw_step_deg = 1.0;   // angular step of the box orientation search
+  /// Box orientation criterion: "closeness" (Zhang et al. 2017, L-shape
+  /// fitting: points close to two box edges; right for a vehicle seen on two
+  /// faces) or "area" (minimum area; aligns an L's box with its hypotenuse).
+  std::string box_criterion = "closeness";
+  double box_closeness_floor_m = 0.01;  // distance floor d0 of the closeness score (m)
   void describe(ParamTable& t);
 };
 

@@ -1,6 +1,7 @@
 #include "perception/scan_tracker.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <tuple>
 
 namespace ranav {
@@ -15,6 +16,8 @@ void ScanTrackerParams::describe(ParamTable& t) {
   t.add("track_gate_static_m", gate_static_m, "association gate of a static-class track beyond its radius (m)", 0.01, 100);
   t.add("track_confirm_hits", confirm_hits, "hits before a track is reported", 1, 1000);
   t.add("track_forget_after_s", forget_after_s, "a track unseen for longer is forgotten (s)", 0, 1e6);
+  t.add("track_box_shape_memory", box_shape_memory,
+        "a vehicle track remembers its largest extent; a partly seen vehicle is placed as that box nearest to the prediction");
   t.add("track_extent_smoothing", extent_smoothing, "weight of a new cluster's extent in a moving track's extent (radius, box)", 0, 1);
 }
 
@@ -23,6 +26,50 @@ ScanTracker::ScanTracker(const ScanTrackerParams& params, RandomStream label_noi
 
 Vec2 ScanTracker::track_position(const Track& tr) const {
   return tr.static_kind ? tr.position : tr.kf.position();
+}
+
+Vec2 ScanTracker::shape_aware_box_center(Track& tr, const ScanCluster& c, const Scan& scan, bool first) const {
+  // The long-axis direction comes from the cluster with the most hits so
+  // far: a few points of a corner give the minimum-area box any yaw.
+  const bool x_long = c.half_extent.x() >= c.half_extent.y();
+  if (first || c.rays.size() > tr.box_yaw_points) {
+    tr.box_yaw = x_long ? c.yaw : c.yaw + 0.5 * kPi;
+    tr.box_yaw_points = c.rays.size();
+  }
+  const Vec2 ax_long = unit(tr.box_yaw);
+  const Vec2 ax_short(-ax_long.y(), ax_long.x());
+  // The visible box along the track's axes; the short axis keeps the
+  // cluster's depth prior (the unseen far side of a vehicle).
+  Vec2 lo(std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity());
+  Vec2 hi = -lo;
+  for (int i : c.rays) {
+    const Vec2 pr(scan.rays[i].point.dot(ax_long), scan.rays[i].point.dot(ax_short));
+    lo = lo.cwiseMin(pr);
+    hi = hi.cwiseMax(pr);
+  }
+  const double depth = params_.clustering.vehicle_half_width;
+  if (c.cls == SemanticClass::Vehicle && 0.5 * (hi.y() - lo.y()) < depth) {
+    const double away = (0.5 * (lo.y() + hi.y()) - scan.origin.dot(ax_short)) >= 0 ? 1.0 : -1.0;
+    if (away > 0) hi.y() = lo.y() + 2.0 * depth; else lo.y() = hi.y() - 2.0 * depth;
+  }
+  const Vec2 mid = 0.5 * (lo + hi), seen = 0.5 * (hi - lo);
+  const Vec2 prior = c.cls == SemanticClass::Vehicle
+                         ? Vec2(params_.clustering.vehicle_half_length, params_.clustering.vehicle_half_width)
+                         : Vec2::Zero();
+  tr.max_half = (first ? seen : Vec2(tr.max_half.cwiseMax(seen))).cwiseMax(prior);
+  tr.half_extent = tr.max_half;
+  tr.yaw = tr.box_yaw;
+  tr.radius = tr.max_half.norm();
+  if (first) return ax_long * mid.x() + ax_short * mid.y();  // the prior's placement is unknown yet
+  // The visible box spans [m - h, m + h] along each axis; the remembered box
+  // of half size H covering it has its centre in [m + h - H, m - h + H].
+  const Vec2 pred = tr.kf.position();
+  Vec2 center = Vec2::Zero();
+  for (int a = 0; a < 2; ++a) {
+    const Vec2& axis = a == 0 ? ax_long : ax_short;
+    center += axis * std::clamp(pred.dot(axis), mid[a] + seen[a] - tr.max_half[a], mid[a] - seen[a] + tr.max_half[a]);
+  }
+  return center;
 }
 
 void ScanTracker::absorb(Track& tr, const ScanCluster& c, const Scan& scan, bool first) {
@@ -49,6 +96,7 @@ void ScanTracker::absorb(Track& tr, const ScanCluster& c, const Scan& scan, bool
     // the ray-count quantisation of one scan's radius and partial occlusion
     // do not show up as motion.
     Vec2 z = c.center;
+    if (!c.circle && params_.box_shape_memory) z = shape_aware_box_center(tr, c, scan, first);
     if (c.circle && !first) {
       ScanCluster refit = c;
       refit_circle(scan, params_.clustering, tr.radius, refit);

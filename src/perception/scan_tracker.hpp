@@ -36,6 +36,12 @@ struct ScanTrackerParams {
   int confirm_hits = 3;         // hits before a track is output
   double forget_after_s = 1.0;  // a track unseen for longer is dropped (s)
   double extent_smoothing = 0.1;  // weight of a new cluster's extent in a moving track's extent
+  /// A box-modelled moving track (vehicle) remembers the largest extent seen
+  /// along its long and short axes; a cluster that shows only part of it is
+  /// placed as the remembered box that covers the visible points nearest to
+  /// the prediction (so a window of the car sliding with the robot or the
+  /// range limit is not read as motion).
+  bool box_shape_memory = true;
   void describe(ParamTable& t);
 };
 
@@ -65,6 +71,9 @@ class ScanTracker : public Perception {
     double radius = 0.0;
     Vec2 half_extent = Vec2::Zero();
     double yaw = 0.0;
+    Vec2 max_half = Vec2::Zero();  // box shape memory: largest (long, short) half sizes seen
+    double box_yaw = 0.0;          // box shape memory: long-axis direction of the best-seen cluster
+    size_t box_yaw_points = 0;     // hits of that cluster
     bool moving = false;
     PerceivedType type = PerceivedType::III_TemporarilyStatic;
     double first_seen = 0.0, last_seen = 0.0, t = 0.0;
@@ -72,6 +81,8 @@ class ScanTracker : public Perception {
     int truth_id = -1;
   };
   Vec2 track_position(const Track& tr) const;
+  /// The centre of the remembered box of `tr` that covers box cluster `c`, nearest to the prediction.
+  Vec2 shape_aware_box_center(Track& tr, const ScanCluster& c, const Scan& scan, bool first) const;
   void absorb(Track& tr, const ScanCluster& c, const Scan& scan, bool first);
   void publish();
 
