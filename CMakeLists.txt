@@ -83,7 +83,7 @@ ranav_module(metrics     src/metrics     DEPS ranav_common)
 ranav_module(astar       baselines/astar DEPS ranav_common ranav_perception ranav_trajectory)
 ranav_module(dstar       baselines/dstar DEPS ranav_common ranav_astar)
 ranav_module(planning    src/planning    DEPS ranav_sensing ranav_perception ranav_risk ranav_trajectory ranav_astar)
-ranav_module(pathbench src/pathbench DEPS ranav_planning ranav_astar ranav_dstar ranav_risk ${OpenCV_LIBS})
+ranav_module(pathbench src/pathbench DEPS ranav_planning ranav_astar ranav_dstar ranav_risk ${OpenCV_LIBS} Threads::Threads)
 ranav_module(straight    baselines/straight DEPS ranav_planning)
 ranav_module(ego         baselines/ego   DEPS ranav_planning)
 ranav_module(sim         src/sim         DEPS ranav_world ranav_sensing ranav_planning ranav_control ranav_metrics

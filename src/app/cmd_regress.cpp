@@ -41,6 +41,7 @@ void register_regress(CLI::App& app, int& exit_code) {
     std::string out = "results/runs/regress";
     int jobs = 2;
     bool bless = false;
+    std::vector<std::string> sets;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -49,6 +50,9 @@ void register_regress(CLI::App& app, int& exit_code) {
   cmd->add_option("--out", args->out, "Results folder of the rerun")->capture_default_str();
   cmd->add_option("--jobs,-j", args->jobs, "Worker threads")->check(CLI::Range(1, 256))->capture_default_str();
   cmd->add_flag("--bless", args->bless, "Rewrite the baseline's counts with this run's");
+  cmd->add_option("--set", args->sets,
+                  "Rerun with this override on top of the baseline's own sets (what would this change of a "
+                  "default do?); with --bless it becomes part of the baseline's batch");
   cmd->callback([args, &exit_code] {
     std::ifstream in(args->baseline);
     if (!in) throw InputError(args->baseline + ": cannot open");
@@ -57,7 +61,8 @@ void register_regress(CLI::App& app, int& exit_code) {
       throw InputError(args->baseline + ": not a JSON object");
     const auto scenarios = required<std::vector<std::string>>(base, "scenarios", args->baseline);
     const auto planners = required<std::vector<std::string>>(base, "planners", args->baseline);
-    const auto sets = base.value("sets", std::vector<std::string>{});
+    auto sets = base.value("sets", std::vector<std::string>{});
+    sets.insert(sets.end(), args->sets.begin(), args->sets.end());
     BatchOptions opt;
     opt.trials = required<int>(base, "trials", args->baseline);
     opt.seed = required<uint64_t>(base, "seed", args->baseline);
@@ -71,6 +76,7 @@ void register_regress(CLI::App& app, int& exit_code) {
     for (const auto& r : res.rows) now[r.scenario + "/" + r.planner] = counts_of(r);
     if (args->bless) {
       base["counts"] = now;
+      if (!args->sets.empty()) base["sets"] = sets;
       write_file_atomic(args->baseline, base.dump(2) + "\n");
       std::cout << "blessed " << args->baseline << " with " << now.size() << " rows\n";
       exit_code = 0;
@@ -103,6 +109,7 @@ void register_regress(CLI::App& app, int& exit_code) {
       std::cout << changed << " of " << now.size()
                 << " rows changed. If the change is deliberate, re-bless with: build/ranav regress --bless"
                 << (args->baseline == "results/baseline.json" ? "" : " --baseline " + args->baseline)
+                << (args->sets.empty() ? "" : " (plus the same --set options)")
                 << "\n";
       exit_code = 1;
     } else {

@@ -43,7 +43,8 @@ struct PathBenchRun {
   std::vector<MapRecord> records;  // map index order
 };
 
-/// Runs maps 0 .. maps-1 of `seed` (single thread; deterministic).
-PathBenchRun run_pathbench(const PathBenchConfig& config, uint64_t seed, int maps);
+/// Runs maps 0 .. maps-1 of `seed` on `jobs` threads; the run is the same
+/// for any thread count.
+PathBenchRun run_pathbench(const PathBenchConfig& config, uint64_t seed, int maps, int jobs = 1);
 
 }  // namespace ranav

@@ -303,6 +303,7 @@ TrialRecord run_trial(const Scenario& scenario, const std::string& planner_name,
 TrialRecord run_trial(const Scenario& scenario, const std::string& planner_name, int trial_index,
                       const TrialOptions& options, TrialObserver* observer) {
   const auto wall0 = std::chrono::steady_clock::now();
+  const double cpu0 = thread_cpu_seconds();
   TrialRecord rec;
   rec.scenario = scenario.name;
   rec.planner = planner_name;
@@ -331,6 +332,9 @@ TrialRecord run_trial(const Scenario& scenario, const std::string& planner_name,
   }
   run.summarise();
   rec.sim_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  // The whole trial's thread CPU time (world, sensing, planning, control): with
+  // flight_s it gives simulated seconds per CPU second. A timing ("_ms").
+  rec.extra["trial_cpu_ms"] = (thread_cpu_seconds() - cpu0) * 1e3;
   if (observer) observer->on_end(rec);
   return rec;
 }

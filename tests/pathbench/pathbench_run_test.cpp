@@ -67,6 +67,15 @@ TEST_CASE("the same seed gives byte-identical result files") {
   CHECK(maps_csv(a) != maps_csv(c));
 }
 
+TEST_CASE("pathbench gives the same maps and results on one thread and on three") {
+  PathBenchConfig cfg;
+  PathBenchRun one = run_pathbench(cfg, 9, 5, 1);
+  PathBenchRun three = run_pathbench(cfg, 9, 5, 3);
+  CHECK(maps_csv(one) == maps_csv(three));
+  CHECK(report_markdown(one, summarize(one), representative_map(one), "x") ==
+        report_markdown(three, summarize(three), representative_map(three), "x"));
+}
+
 TEST_CASE("the --set reaches every section and rejects unknown keys with a suggestion") {
   PathBenchConfig cfg;
   cfg.apply_sets({"pathbench.density=0.15", "rastar.lambda=2", "risk.k1=1", "pathbench.d_safe=3"});

@@ -1,0 +1,208 @@
+// `ranav reproduce [--out DIR] [--trials 40] [--maps 1000] [--jobs J]`: every
+// experiment of the paper in one command, written to DIR (default
+// results/paper/):
+//   pathsearch/       the path-search experiment (Sec. V-A)
+//   closed_loop/      scenes 1 and 2, ego, ranav-rastar, ranav, astar, dstar
+//   label_noise_NN/   the semantic planners again with NN % of hit labels confused
+//   figures/          charts and the ranav-vs-ego figures of both scenes
+//   REPORT.md         the paper's numbers beside ours, with paragraphs
+// The files depend on the seed, the trial and map counts and the build only;
+// --jobs changes the timings and nothing else.
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include "app/batch.hpp"
+#include "app/cli.hpp"
+#include "app/paper_report.hpp"
+#include "app/pathbench_output.hpp"
+#include "app/trial_args.hpp"
+#include "metrics/results_io.hpp"
+#include "render/charts.hpp"
+#include "render/paper_figures.hpp"
+#include "render/path_figures.hpp"
+#include "render/results_folder.hpp"
+
+namespace ranav {
+namespace {
+
+struct ReproduceArgs {
+  std::string out = "results/paper";
+  std::string scenarios_dir = "scenarios";
+  int trials = 40;
+  int maps = 1000;
+  int jobs = std::max(1u, std::thread::hardware_concurrency());
+  uint64_t seed = 1;
+  bool resume = false;
+};
+
+/// The planners of the closed-loop table and those that read semantic labels.
+const std::vector<std::string> kClosedLoopPlanners{"ego", "ranav-rastar", "ranav", "astar", "dstar"};
+const std::vector<std::string> kSemanticPlanners{"ranav-rastar", "ranav"};
+/// Confusion probabilities of the label-noise tables.
+const std::vector<double> kConfusions{0.1, 0.3};
+
+/// `--set` lines that confuse every class's hit labels with probability p
+/// for the planners that read labels.
+std::vector<std::string> label_noise_sets(double p) {
+  std::vector<std::string> sets;
+  char value[32];
+  std::snprintf(value, sizeof value, "%.2f", p);
+  for (const auto& planner : kSemanticPlanners) {
+    const std::string k = "planner." + planner + ".";
+    sets.push_back(k + "label_noise=true");
+    for (const char* c : {"building", "wall", "tree", "vehicle", "person", "unknown"})
+      sets.push_back(k + "label_noise_p_" + c + "=" + value);
+  }
+  return sets;
+}
+
+class Stopwatch {
+ public:
+  double lap() {
+    const auto now = std::chrono::steady_clock::now();
+    const double s = std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+    return s;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+ReportBatch run_report_batch(const std::vector<std::string>& scenarios, const std::vector<std::string>& planners,
+                             const std::vector<std::string>& sets, const ReproduceArgs& args,
+                             const std::string& sub, const nlohmann::json& describe) {
+  BatchOptions opt;
+  opt.trials = args.trials;
+  opt.jobs = args.jobs;
+  opt.seed = args.seed;
+  opt.out_dir = args.out + "/" + sub;
+  opt.resume = args.resume;
+  opt.describe = describe;
+  opt.describe["sets"] = sets;
+  opt.command_line = joined_command_line();
+  BatchResult res = run_batch(load_variants(scenarios, sets, {}), planners, opt);
+  ReportBatch b;
+  b.dir = sub;
+  b.records = std::move(res.records);
+  b.rows = std::move(res.rows);
+  return b;
+}
+
+void write_png(const std::string& path, const cv::Mat& img) { write_file_atomic(path, encode_png(img)); }
+
+double peak_rss_mb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+
+double process_cpu_s() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  auto s = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+  return s(u.ru_utime) + s(u.ru_stime);
+}
+
+int reproduce(const ReproduceArgs& args) {
+  Stopwatch total, stage;
+  ReproduceReport rep;
+  rep.command = "ranav reproduce --out " + args.out + " --trials " + std::to_string(args.trials) + " --maps " +
+                std::to_string(args.maps) + " --seed " + std::to_string(args.seed);
+  rep.seed = args.seed;
+  rep.trials = args.trials;
+  rep.maps = args.maps;
+  rep.jobs = args.jobs;
+  ensure_directory(args.out);
+  ensure_directory(args.out + "/figures");
+
+  std::cerr << "reproduce: path search on " << args.maps << " maps\n";
+  rep.pathsearch_dir = "pathsearch";
+  const PathBenchOutput path =
+      write_pathbench(PathBenchConfig(), args.seed, args.maps, args.jobs, args.out + "/pathsearch", rep.command);
+  rep.pathsearch = &path;
+  rep.stages.push_back({"path search", stage.lap()});
+
+  const std::vector<std::string> scenes{args.scenarios_dir + "/scene1_urban.json",
+                                        args.scenarios_dir + "/scene2_outdoor.json"};
+  std::cerr << "reproduce: closed loop, " << args.trials << " trials x 2 scenes x " << kClosedLoopPlanners.size()
+            << " planners\n";
+  const nlohmann::json describe{{"command", "reproduce"}};
+  rep.closed_loop = run_report_batch(scenes, kClosedLoopPlanners, {}, args, "closed_loop", describe);
+  rep.stages.push_back({"closed loop", stage.lap()});
+
+  for (double p : kConfusions) {
+    char sub[32];
+    std::snprintf(sub, sizeof sub, "label_noise_%02d", static_cast<int>(p * 100.0 + 0.5));
+    std::cerr << "reproduce: closed loop with " << 100.0 * p << " % label confusion\n";
+    ReportNoiseLevel level;
+    level.confusion = p;
+    level.batch = run_report_batch(scenes, kSemanticPlanners, label_noise_sets(p), args, sub, describe);
+    rep.noise.push_back(std::move(level));
+  }
+  rep.stages.push_back({"label noise", stage.lap()});
+
+  std::cerr << "reproduce: figures\n";
+  const RenderParams render;
+  write_png(args.out + "/figures/success_rates.png", chart_success_rates(rep.closed_loop.rows, render));
+  rep.figures.push_back({"figures/success_rates.png",
+                         "Success rate per scene and planner with Wilson 95 % whiskers (closed_loop/)"});
+  // The paper's trajectory figures: ranav and ego on the same trial of each scene.
+  for (const PaperFigures& f :
+       write_all_paper_figures(read_results_folder(args.out + "/closed_loop"), args.out + "/figures", render)) {
+    std::string outcomes;
+    for (const auto& p : f.planners)
+      outcomes += (outcomes.empty() ? "" : ", ") + p.planner + " " + to_string(p.outcome);
+    const std::string what = f.scenario + ", trial " + std::to_string(f.choice.trial) + " (" + f.choice.rule +
+                             "): " + outcomes;
+    rep.figures.push_back({"figures/" + f.top_png, "Top-down, " + what});
+    rep.figures.push_back({"figures/" + f.overview_png, "3-D overview, " + what});
+  }
+  rep.figures.push_back({"pathsearch/paths_static.png",
+                         "Path search on the representative map: static environment, planned paths"});
+  rep.figures.push_back({"pathsearch/paths_dynamic.png",
+                         "Path search on the representative map: dynamic environment, executed paths"});
+  rep.stages.push_back({"figures", stage.lap()});
+
+  rep.total_wall_s = total.lap();
+  rep.process_cpu_s = process_cpu_s();
+  rep.peak_rss_mb = peak_rss_mb();
+  write_file_atomic(args.out + "/REPORT.md", reproduce_report_markdown(rep));
+
+  std::cout << summary_text_table(rep.closed_loop.rows);
+  std::printf("reproduce: %.1f s wall (", rep.total_wall_s);
+  for (size_t i = 0; i < rep.stages.size(); ++i)
+    std::printf("%s%s %.1f s", i ? ", " : "", rep.stages[i].name.c_str(), rep.stages[i].wall_s);
+  std::printf("), %.1f s CPU, peak memory %.0f MB\nwrote %s/REPORT.md\n", rep.process_cpu_s, rep.peak_rss_mb,
+              args.out.c_str());
+  return 0;
+}
+
+}  // namespace
+
+void register_reproduce(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<ReproduceArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "reproduce", "Every experiment of the paper in one command: tables, figures and DIR/REPORT.md");
+  cmd->add_option("--out", args->out, "Output folder")->capture_default_str();
+  cmd->add_option("--trials", args->trials, "Closed-loop trials per scene and planner")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  cmd->add_option("--maps", args->maps, "Path-search maps")->check(CLI::Range(1, 1000000))->capture_default_str();
+  cmd->add_option("--jobs,-j", args->jobs, "Worker threads (the files are the same for any value)")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Master seed")->capture_default_str();
+  cmd->add_option("--scenarios-dir", args->scenarios_dir,
+                  "Folder holding scene1_urban.json and scene2_outdoor.json")
+      ->capture_default_str();
+  cmd->add_flag("--resume", args->resume, "Keep finished closed-loop trials found in the folders");
+  cmd->callback([args, &exit_code] { exit_code = reproduce(*args); });
+}
+
+}  // namespace ranav

@@ -1,0 +1,354 @@
+#include "app/paper_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "app/paper_numbers.hpp"
+#include "metrics/wilson.hpp"
+
+namespace ranav {
+namespace {
+
+std::string fmt(const char* format, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
+std::string pct(double fraction) { return fmt("%.1f", 100.0 * fraction); }
+
+/// The planners of the paper's closed-loop table, in its order, then ours.
+const std::vector<std::string>& closed_loop_planners() {
+  static const std::vector<std::string> p{"ego", "ranav-rastar", "ranav", "astar", "dstar"};
+  return p;
+}
+
+const std::vector<std::string>& paper_scenes() {
+  static const std::vector<std::string> s{"scene1_urban", "scene2_outdoor"};
+  return s;
+}
+
+std::string scene_title(const std::string& scenario) {
+  if (scenario == "scene1_urban") return "Scene 1 (urban street, sudden-start pedestrians)";
+  if (scenario == "scene2_outdoor") return "Scene 2 (outdoor, a pedestrian hidden behind a house)";
+  return scenario;
+}
+
+std::string method_name(const std::string& planner) {
+  if (planner == "ego") return "EGO-Planner (`ego`)";
+  if (planner == "ranav-rastar") return "RA-Nav, only R-A* (`ranav-rastar`)";
+  if (planner == "ranav") return "RA-Nav, full (`ranav`)";
+  if (planner == "astar") return "A* (`astar`)";
+  if (planner == "dstar") return "D* Lite (`dstar`)";
+  return "`" + planner + "`";
+}
+
+const SummaryRow* find_row(const std::vector<SummaryRow>& rows, const std::string& scenario,
+                           const std::string& planner) {
+  for (const auto& r : rows)
+    if (r.scenario == scenario && r.planner == planner) return &r;
+  return nullptr;
+}
+
+const PaperClosedLoopRow* find_paper(const std::string& scenario, const std::string& planner) {
+  for (const auto& r : paper_closed_loop())
+    if (r.scenario == scenario && r.planner == planner) return &r;
+  return nullptr;
+}
+
+std::string ci_text(const SummaryRow& r) {
+  return pct(r.success_rate) + " % [" + pct(r.success_ci_low) + ", " + pct(r.success_ci_high) + "]";
+}
+
+/// Where the paper's success rate lies relative to our 95 % interval.
+enum class Versus { Inside, Above, Below };
+Versus versus(const SummaryRow& r, double paper_pct) {
+  const double p = paper_pct / 100.0;
+  if (p < r.success_ci_low) return Versus::Below;
+  if (p > r.success_ci_high) return Versus::Above;
+  return Versus::Inside;
+}
+
+/// Two success rates differ credibly when their Wilson intervals do not overlap.
+bool credibly_different(const SummaryRow& a, const SummaryRow& b) {
+  return a.success_ci_high < b.success_ci_low || b.success_ci_high < a.success_ci_low;
+}
+
+void path_section(std::ostringstream& md, const ReproduceReport& rep) {
+  md << "## Path search (Section V-A, table \"Path search result comparison\")\n\n";
+  md << "Folder `" << rep.pathsearch_dir << "/`: " << rep.maps
+     << " random 50 x 50 maps; the full statistics, the representative map and the setup are in `"
+     << rep.pathsearch_dir << "/pathsearch.md`. The paper reports one map; ours are means over all maps "
+     << "(minimum distance to the high-risk blocks, centre to centre in cells).\n\n";
+  md << "| Env | Method | Paper: length | Ours: length mean | Paper: min. distance | Ours: min. distance mean | "
+        "Ours: collision rate |\n|---|---|---:|---:|---:|---:|---:|\n";
+  const auto& rows = rep.pathsearch->rows;
+  auto label = [](const std::string& p) {
+    if (p == "rastar") return std::string("R-A* (paper mode)");
+    if (p == "rastar-integrated") return std::string("R-A* (integrated mode)");
+    if (p == "astar") return std::string("A*");
+    return std::string("D* Lite");
+  };
+  for (const auto& r : rows) {
+    const PaperPathRow* paper = nullptr;
+    for (const auto& q : paper_path_search())
+      if (q.env == r.env && q.planner == r.planner) paper = &q;
+    md << "| " << r.env << " | " << label(r.planner) << " | " << (paper ? fmt("%.2f", paper->length) : "-")
+       << " | " << fmt("%.2f", r.length.mean) << " | " << (paper ? fmt("%.2f", paper->min_dist) : "-") << " | "
+       << fmt("%.2f", r.min_dist.mean) << " | " << pct(r.collision_rate) << " % |\n";
+  }
+  auto get = [&](const std::string& env, const std::string& planner) -> const PlannerSummary* {
+    for (const auto& r : rows)
+      if (r.env == env && r.planner == planner) return &r;
+    return nullptr;
+  };
+  const PlannerSummary* sr = get("static", "rastar");
+  const PlannerSummary* sa = get("static", "astar");
+  const PlannerSummary* dr = get("dynamic", "rastar");
+  const PlannerSummary* da = get("dynamic", "astar");
+  const PlannerSummary* dd = get("dynamic", "dstar");
+  md << "\n";
+  if (sr && sa && dr && da && dd) {
+    const double len_pct = 100.0 * (sr->length_ratio.mean - 1.0);
+    const double dist_ratio = sr->min_dist_ratio_of_means;
+    md << "**Where we agree and differ.** Static: the paper's R-A* path is 3.9 % longer than A*'s and keeps "
+       << "2.83 times A*'s distance from the high-risk blocks; ours is " << fmt("%.1f", len_pct)
+       << " % longer on average and keeps " << fmt("%.2f", dist_ratio) << " times the distance. ";
+    const bool longer = len_pct > 0.0, farther = dist_ratio > 1.0;
+    md << (longer && farther ? "The direction agrees (longer and farther); "
+                             : "The direction does not agree with the paper's; ");
+    md << (dist_ratio < 2.83 ? "the size of the effect is smaller than the paper's one map shows. "
+                             : "the size of the effect is at least the paper's. ");
+    md << "Dynamic: the paper's R-A* keeps 2.06 from the moving block where A* touches it (0) and D* keeps 0.5; "
+       << "ours collide on " << pct(dr->collision_rate) << " % (R-A*), " << pct(da->collision_rate)
+       << " % (A*) and " << pct(dd->collision_rate) << " % (D* Lite) of the maps. ";
+    md << (dr->collision_rate < da->collision_rate && dr->collision_rate < dd->collision_rate
+               ? "R-A* is the safest of the three, as in the paper. "
+               : "R-A* is not the safest of the three here, unlike the paper. ");
+    md << "The paper gives no seed, map density or block placement, so only the direction and rough size "
+          "of the effects are comparable.\n\n";
+  }
+}
+
+void closed_loop_table(std::ostringstream& md, const ReportBatch& b) {
+  md << "| Scene | Method | Paper: success | Ours: success [Wilson 95 %] | collision | timeout | failure | "
+        "error | crash | Paper: flight time (s) | Ours: flight time (s, n) |\n"
+        "|---|---|---:|---|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const auto& scene : paper_scenes()) {
+    for (const auto& planner : closed_loop_planners()) {
+      const SummaryRow* r = find_row(b.rows, scene, planner);
+      if (!r) continue;
+      const PaperClosedLoopRow* p = find_paper(scene, planner);
+      md << "| " << scene << " | " << method_name(planner) << " | " << (p ? fmt("%.0f %%", p->success_pct) : "-")
+         << " | " << ci_text(*r) << " | " << r->collision << " | " << r->timeout << " | " << r->failure << " | "
+         << r->error << " | " << r->crash << " | " << (p ? fmt("%.2f", p->flight_s) : "-") << " | "
+         << (r->flight_s_n ? fmt("%.2f", r->flight_s_mean) + " (" + std::to_string(r->flight_s_n) + ")" : "-")
+         << " |\n";
+    }
+  }
+  md << "\n";
+}
+
+void closed_loop_paragraph(std::ostringstream& md, const ReportBatch& b, const std::string& scene) {
+  const SummaryRow* ego = find_row(b.rows, scene, "ego");
+  const SummaryRow* ras = find_row(b.rows, scene, "ranav-rastar");
+  const SummaryRow* ful = find_row(b.rows, scene, "ranav");
+  if (!ego || !ras || !ful) return;
+  md << "**" << scene_title(scene) << ".** ";
+  const std::vector<std::pair<const SummaryRow*, std::string>> trio{
+      {ego, "ego"}, {ras, "ranav-rastar"}, {ful, "ranav"}};
+  std::vector<std::string> inside, above, below;
+  for (const auto& [row, name] : trio) {
+    const PaperClosedLoopRow* p = find_paper(scene, name);
+    const std::string item = "`" + name + "` (paper " + fmt("%.0f", p->success_pct) + " %, ours " +
+                             pct(row->success_rate) + " %)";
+    switch (versus(*row, p->success_pct)) {
+      case Versus::Inside: inside.push_back(item); break;
+      case Versus::Above: above.push_back(item); break;
+      case Versus::Below: below.push_back(item); break;
+    }
+  }
+  auto list = [](const std::vector<std::string>& v) {
+    std::string s;
+    for (size_t i = 0; i < v.size(); ++i) s += (i ? (i + 1 == v.size() ? " and " : ", ") : "") + v[i];
+    return s;
+  };
+  if (!inside.empty()) md << "The paper's rate lies inside our 95 % interval for " << list(inside) << ". ";
+  if (!below.empty()) md << "We measure credibly more success than the paper for " << list(below) << ". ";
+  if (!above.empty()) md << "We measure credibly less success than the paper for " << list(above) << ". ";
+  const bool ordered = ego->success_rate < ras->success_rate && ras->success_rate < ful->success_rate;
+  md << (ordered ? "Our ordering is the paper's: EGO-Planner < only R-A* < full RA-Nav. "
+                 : "Our ordering differs from the paper's EGO-Planner < only R-A* < full RA-Nav. ");
+  md << (credibly_different(*ful, *ego)
+             ? "Full RA-Nav's advantage over EGO-Planner is credible at this n (the intervals do not overlap). "
+             : "Full RA-Nav's advantage over EGO-Planner is not credible at this n (the intervals overlap). ");
+  md << (credibly_different(*ful, *ras) ? "The back-end's risk terms add a credible gain over only R-A*. "
+                                        : "The gain of the back-end's risk terms over only R-A* is within "
+                                          "the intervals. ");
+  const PairedFlight pf = paired_flight_times(b.records, scene, {"ego", "ranav-rastar", "ranav"});
+  if (pf.n > 0) {
+    md << "On the " << pf.n << " trials all three completed, the mean flight time is " << fmt("%.2f", pf.mean_s[0])
+       << " s (ego), " << fmt("%.2f", pf.mean_s[1]) << " s (only R-A*) and " << fmt("%.2f", pf.mean_s[2])
+       << " s (full); ";
+    const PaperClosedLoopRow* pe = find_paper(scene, "ego");
+    const PaperClosedLoopRow* pr = find_paper(scene, "ranav");
+    const bool paper_longer = pr->flight_s > pe->flight_s, ours_longer = pf.mean_s[2] > pf.mean_s[0];
+    md << (paper_longer == ours_longer ? "the full planner flies longer than EGO-Planner, as in the paper ("
+                                       : "unlike the paper, the full planner does not fly longer than EGO-Planner (")
+       << fmt("%.2f", pr->flight_s) << " vs " << fmt("%.2f", pe->flight_s) << " s). ";
+  } else {
+    md << "No trial was completed by all three, so no paired flight time. ";
+  }
+  md << "\n\n";
+}
+
+void noise_section(std::ostringstream& md, const ReproduceReport& rep) {
+  if (rep.noise.empty()) return;
+  md << "## Robustness to misclassified semantics (label noise)\n\n";
+  md << "The paper assumes correct semantic classes. Here every LiDAR hit's label is confused with the given "
+        "probability (every class; a confused label becomes a uniformly drawn other class), for the two planners "
+        "that use semantics; EGO-Planner, A* and D* Lite do not read labels and keep their clean rates. Same "
+        "trials and seeds as the clean table. Folders: ";
+  for (size_t i = 0; i < rep.noise.size(); ++i) md << (i ? ", " : "") << "`" << rep.noise[i].batch.dir << "/`";
+  md << ".\n\n| Scene | Method | clean |";
+  for (const auto& n : rep.noise) md << " " << pct(n.confusion) << " % confusion |";
+  md << "\n|---|---|---|";
+  for (size_t i = 0; i < rep.noise.size(); ++i) md << "---|";
+  md << "\n";
+  for (const auto& scene : paper_scenes()) {
+    for (const std::string planner : {"ranav-rastar", "ranav"}) {
+      const SummaryRow* clean = find_row(rep.closed_loop.rows, scene, planner);
+      if (!clean) continue;
+      md << "| " << scene << " | " << method_name(planner) << " | " << ci_text(*clean) << " |";
+      for (const auto& n : rep.noise) {
+        const SummaryRow* r = find_row(n.batch.rows, scene, planner);
+        md << " " << (r ? ci_text(*r) : "-") << " |";
+      }
+      md << "\n";
+    }
+  }
+  md << "\n";
+  for (const auto& scene : paper_scenes()) {
+    const SummaryRow* ego = find_row(rep.closed_loop.rows, scene, "ego");
+    const SummaryRow* clean = find_row(rep.closed_loop.rows, scene, "ranav");
+    if (!ego || !clean) continue;
+    const double gain = clean->success_rate - ego->success_rate;
+    md << "**" << scene_title(scene) << ".** Clean, full RA-Nav is " << pct(gain) << " points above EGO-Planner";
+    for (const auto& n : rep.noise) {
+      const SummaryRow* r = find_row(n.batch.rows, scene, "ranav");
+      if (!r) continue;
+      const double g = r->success_rate - ego->success_rate;
+      md << "; at " << pct(n.confusion) << " % confusion " << pct(g) << " points";
+      if (gain > 0.0) md << " (" << fmt("%.0f", 100.0 * g / gain) << " % of the advantage kept)";
+    }
+    md << ".\n\n";
+  }
+}
+
+void figures_section(std::ostringstream& md, const ReproduceReport& rep) {
+  if (rep.figures.empty()) return;
+  md << "## Figures\n\n";
+  for (const auto& f : rep.figures) md << "![" << f.caption << "](" << f.path << ")\n\n*" << f.caption << "*\n\n";
+}
+
+void timings_section(std::ostringstream& md, const ReproduceReport& rep) {
+  md << kReportTimingsHeading << "\n\n";
+  md << "Measured on the machine that ran the command, with `--jobs " << rep.jobs << "`; they change from run "
+     << "to run and are the only part of this report that does.\n\n";
+  md << "**Planning time** per planning call that ran a search or an optimisation (the execution checks "
+        "between them are left out), thread CPU time in ms pooled over the trials, beside the paper's (another "
+        "machine and a 3-D map, so only the ratio to EGO-Planner compares):\n\n";
+  md << "| Scene | Method | calls | mean | p50 | p99 | max | Paper | Ours / EGO (p50) | Paper / EGO |\n"
+        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const auto& scene : paper_scenes()) {
+    const SummaryRow* ego = find_row(rep.closed_loop.rows, scene, "ego");
+    const PaperClosedLoopRow* pego = find_paper(scene, "ego");
+    for (const auto& planner : closed_loop_planners()) {
+      const SummaryRow* t = find_row(rep.closed_loop.rows, scene, planner);
+      if (!t || t->replan_calls == 0) continue;
+      const PaperClosedLoopRow* p = find_paper(scene, planner);
+      md << "| " << scene << " | `" << planner << "` | " << t->replan_calls << " | " << fmt("%.3f", t->replan_ms_mean)
+         << " | " << fmt("%.3f", t->replan_ms_p50) << " | " << fmt("%.3f", t->replan_ms_p99) << " | "
+         << fmt("%.3f", t->replan_ms_max) << " | " << (p ? fmt("%.3f", p->plan_ms) : "-") << " | "
+         << (ego && ego->replan_ms_p50 > 0.0 ? fmt("%.2f", t->replan_ms_p50 / ego->replan_ms_p50) : "-") << " | "
+         << (p && pego ? fmt("%.2f", p->plan_ms / pego->plan_ms) : "-") << " |\n";
+    }
+  }
+  md << "\n**Simulation speed**: simulated seconds per CPU second of the whole trial (world, sensing, "
+        "perception, planning, control), per planner over both scenes:\n\n| Method | trials | simulated s | CPU s "
+        "| simulated s / CPU s |\n|---|---:|---:|---:|---:|\n";
+  for (const auto& planner : closed_loop_planners()) {
+    double sim = 0.0, cpu = 0.0;
+    int n = 0;
+    for (const auto& r : rep.closed_loop.records) {
+      if (r.planner != planner) continue;
+      auto it = r.extra.find("trial_cpu_ms");
+      if (it == r.extra.end() || !it->is_number()) continue;
+      sim += r.flight_s;
+      cpu += it->get<double>() / 1e3;
+      ++n;
+    }
+    if (n == 0) continue;
+    md << "| `" << planner << "` | " << n << " | " << fmt("%.1f", sim) << " | " << fmt("%.2f", cpu) << " | "
+       << (cpu > 0.0 ? fmt("%.1f", sim / cpu) : "-") << " |\n";
+  }
+  md << "\n**The command**: ";
+  for (size_t i = 0; i < rep.stages.size(); ++i)
+    md << (i ? ", " : "") << rep.stages[i].name << " " << fmt("%.1f", rep.stages[i].wall_s) << " s";
+  md << "; total " << fmt("%.1f", rep.total_wall_s) << " s wall, " << fmt("%.1f", rep.process_cpu_s)
+     << " s CPU, peak resident memory " << fmt("%.0f", rep.peak_rss_mb) << " MB.\n";
+}
+
+}  // namespace
+
+PairedFlight paired_flight_times(const std::vector<TrialRecord>& records, const std::string& scenario,
+                                 const std::vector<std::string>& planners) {
+  std::map<int, std::map<std::string, double>> by_trial;
+  for (const auto& r : records)
+    if (r.scenario == scenario && r.outcome == Outcome::Success)
+      by_trial[r.trial][r.planner] = r.flight_s;
+  PairedFlight out;
+  out.mean_s.assign(planners.size(), 0.0);
+  for (const auto& [trial, flights] : by_trial) {
+    bool all = true;
+    for (const auto& p : planners) all = all && flights.count(p);
+    if (!all) continue;
+    ++out.n;
+    for (size_t i = 0; i < planners.size(); ++i) out.mean_s[i] += flights.at(planners[i]);
+  }
+  if (out.n > 0)
+    for (double& m : out.mean_s) m /= out.n;
+  return out;
+}
+
+std::string reproduce_report_markdown(const ReproduceReport& rep) {
+  std::ostringstream md;
+  md << "# RA-Nav Bench: the paper's experiments, reproduced\n\n";
+  md << "Written by `" << rep.command << "` (master seed " << rep.seed << ", " << rep.trials
+     << " trials per scene and planner, " << rep.maps << " path-search maps). The same command on the same "
+     << "build rewrites this file byte for byte up to the section \"Timings\"; `--jobs` changes nothing but "
+     << "the timings. Each folder below holds the records (`trials.jsonl`), `summary.csv`, `table.md`, "
+     << "`failure_analysis.md` and `provenance.json` (build, host, configuration and its hash).\n\n";
+  md << "Success rates carry Wilson 95 % intervals. With " << rep.trials
+     << " trials, two rates must differ by roughly 20 points before the difference is credible; "
+     << "\"credible\" below means the two intervals do not overlap.\n\n";
+  if (rep.pathsearch) path_section(md, rep);
+  md << "## Closed loop (Section VI, table \"Comparison of success rate, planning time and flight time\")\n\n";
+  md << "Folder `" << rep.closed_loop.dir << "/`. Planners fly on what their sensor saw (2-D LiDAR, "
+     << "clustering, tracking, classification), never on ground truth. Flight time is over successful trials "
+     << "only (n beside it); the paired comparison over trials all three paper planners completed is in the "
+     << "paragraphs. A* and D* Lite are not in the paper's table. Planning times are timings and are in the "
+     << "last section.\n\n";
+  closed_loop_table(md, rep.closed_loop);
+  for (const auto& scene : paper_scenes()) closed_loop_paragraph(md, rep.closed_loop, scene);
+  noise_section(md, rep);
+  figures_section(md, rep);
+  timings_section(md, rep);
+  return md.str();
+}
+
+}  // namespace ranav

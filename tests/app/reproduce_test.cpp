@@ -1,0 +1,54 @@
+// `ranav reproduce` end to end on a small run: every experiment's folder and
+// REPORT.md are written, and the report does not depend on --jobs up to its
+// timing section.
+#include <catch2/catch.hpp>
+#include <unistd.h>
+
+#include "app/paper_report.hpp"
+#include "tests/app/ranav_cli.hpp"
+
+namespace fs = std::filesystem;
+using namespace ranav;
+using namespace ranav::test;
+
+namespace {
+std::string reproducible_part(const std::string& report) {
+  const size_t cut = report.find(kReportTimingsHeading);
+  REQUIRE(cut != std::string::npos);
+  return report.substr(0, cut);
+}
+}  // namespace
+
+TEST_CASE("reproduce writes every experiment and a report that --jobs does not change") {
+  const fs::path a = scratch_dir("reproduce_j1"), b = scratch_dir("reproduce_j2");
+  const std::string common = "reproduce --trials 2 --maps 6 --out ";
+  const CliResult ra = run_ranav(common + a.string() + " --jobs 1");
+  INFO(ra.output);
+  REQUIRE(ra.code == 0);
+  REQUIRE(run_ranav(common + b.string() + " --jobs 2").code == 0);
+
+  for (const char* f : {"REPORT.md", "pathsearch/pathsearch.md", "pathsearch/paths_static.png",
+                        "closed_loop/trials.jsonl", "closed_loop/summary.csv", "label_noise_10/trials.jsonl",
+                        "label_noise_30/trials.jsonl", "figures/success_rates.png",
+                        "figures/scene1_urban_ranav_vs_ego_top.png", "figures/scene2_outdoor_ranav_vs_ego_3d.png"})
+    CHECK(fs::exists(a / f));
+  // 2 scenes x 5 planners x 2 trials; the label-noise runs have the 2 semantic planners.
+  CHECK(read_trials_jsonl((a / "closed_loop/trials.jsonl").string(), false).size() == 20);
+  CHECK(read_trials_jsonl((a / "label_noise_30/trials.jsonl").string(), false).size() == 8);
+
+  const std::string report = read_text(a / "REPORT.md");
+  for (const char* must : {"## Path search", "## Closed loop", "## Robustness to misclassified semantics",
+                           "Ours: success [Wilson 95 %]", "EGO-Planner", "| scene1_urban |", "| scene2_outdoor |"})
+    CHECK(report.find(must) != std::string::npos);
+  CHECK(reproducible_part(report) == reproducible_part(read_text(b / "REPORT.md")));
+  CHECK(records_without_timings(a / "closed_loop/trials.jsonl") ==
+        records_without_timings(b / "closed_loop/trials.jsonl"));
+  CHECK(read_text(a / "pathsearch/pathsearch.md") == read_text(b / "pathsearch/pathsearch.md"));
+}
+
+TEST_CASE("reproduce names a missing scenario folder and exits with 2") {
+  const fs::path d = scratch_dir("reproduce_bad");
+  const CliResult r = run_ranav("reproduce --trials 1 --maps 2 --scenarios-dir /nonexistent --out " + d.string());
+  CHECK(r.code == 2);
+  CHECK(r.output.find("/nonexistent/scene1_urban.json") != std::string::npos);
+}
