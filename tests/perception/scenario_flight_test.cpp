@@ -92,6 +92,15 @@ TEST_CASE("perception on the shipped scenes flown straight (prints per-object fi
       }
     }
     std::cout << path << ": vel_err_mps_mean " << ve << " type_accuracy " << ta << "\n";
+    for (const double noise : {0.02, 0.05, 0.1}) {
+      double nve = 0, nta = 0;
+      for (int trial = 0; trial < trials; ++trial) {
+        const FlightResult r = fly_scenario(path, trial, 1.5, noise);
+        nve += r.all.vel_err_mps_mean / trials;
+        nta += r.all.type_accuracy / trials;
+      }
+      std::cout << "  range noise " << noise << " m: vel_err_mps_mean " << nve << " type_accuracy " << nta << "\n";
+    }
     for (const auto& [id, a] : per)
       std::cout << "  " << id << ": vel_err " << (a[1] ? a[0] / a[1] : 0.0) << " (" << a[1] << ") type_acc "
                 << (a[3] ? a[2] / a[3] : 0.0) << " (" << a[3] << ")\n";
