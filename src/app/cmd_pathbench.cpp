@@ -23,7 +23,7 @@ struct PathBenchArgs {
   int maps = 1000;
   uint64_t seed = 1;
   int jobs = 1;
-  std::string out = "results/pathsearch";
+  std::string out = "results/runs/pathsearch";
   std::vector<std::string> sets;
 };
 

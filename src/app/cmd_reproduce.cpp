@@ -112,8 +112,9 @@ double process_cpu_s() {
 int reproduce(const ReproduceArgs& args) {
   Stopwatch total, stage;
   ReproduceReport rep;
-  rep.command = "ranav reproduce --out " + args.out + " --trials " + std::to_string(args.trials) + " --maps " +
-                std::to_string(args.maps) + " --seed " + std::to_string(args.seed);
+  // The output folder is left out: the files do not depend on where they are written.
+  rep.command = "ranav reproduce --trials " + std::to_string(args.trials) + " --maps " + std::to_string(args.maps) +
+                " --seed " + std::to_string(args.seed);
   rep.seed = args.seed;
   rep.trials = args.trials;
   rep.maps = args.maps;

@@ -65,7 +65,7 @@ TEST_CASE("variants x planners x trials beyond the batch limit are refused") {
                     Catch::Contains("x trials.count: 60000000 trials exceed"));
 }
 
-TEST_CASE("--trials beyond the trial limit exits with 2") {
+TEST_CASE("a --trials beyond the trial limit exits with 2") {
   const std::string cmd = std::string("cd ") + RANAV_SOURCE_DIR + " && " + RANAV_BINARY +
                           " run scenarios/sample_empty.json --planner straight --trials " +
                           std::to_string(kMaxTrials + 1) + " --out " +

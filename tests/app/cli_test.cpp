@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include "metrics/results_io.hpp"
 
@@ -26,7 +27,7 @@ fs::path scratch(const std::string& name) {
 }
 
 RunResult run_ranav(const std::string& args) {
-  const fs::path log = fs::temp_directory_path() / "ranav_cli_test_output.txt";
+  const fs::path log = fs::temp_directory_path() / ("ranav_cli_test_output_" + std::to_string(getpid()) + ".txt");
   const std::string cmd = std::string("cd ") + RANAV_SOURCE_DIR + " && " + RANAV_BINARY + " " +
                           args + " > " + log.string() + " 2>&1";
   const int status = std::system(cmd.c_str());

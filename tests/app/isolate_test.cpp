@@ -127,7 +127,7 @@ TEST_CASE("an isolated sweep records a segfault and a runaway allocation as cras
   CHECK(run.output.find("crash") != std::string::npos);
 }
 
-TEST_CASE("--child-cpu-s stops a trial that spins and the next trial still runs") {
+TEST_CASE("the --child-cpu-s cap stops a trial that spins and the next trial still runs") {
   const fs::path dir = scratch_dir("isolate_spin");
   const CliResult run = run_ranav(
       "run scenarios/sample_standing_person.json --planner straight --trials 2 --isolate --child-cpu-s 1 "

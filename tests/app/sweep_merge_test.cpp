@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include "metrics/results_io.hpp"
 
@@ -15,7 +16,7 @@ using namespace ranav;
 
 namespace {
 int ranav_quiet(const std::string& args, std::string* output = nullptr) {
-  const fs::path log = fs::temp_directory_path() / "ranav_sweep_test_output.txt";
+  const fs::path log = fs::temp_directory_path() / ("ranav_sweep_test_output_" + std::to_string(getpid()) + ".txt");
   const std::string cmd = std::string("cd ") + RANAV_SOURCE_DIR + " && " + RANAV_BINARY + " " +
                           args + " > " + log.string() + " 2>&1";
   const int status = std::system(cmd.c_str());
