@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "metrics/results_io.hpp"
+#include "tests/app/ranav_cli.hpp"
 
 namespace fs = std::filesystem;
 using namespace ranav;
@@ -19,39 +20,14 @@ struct RunResult {
   std::string out;
 };
 
-fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("ranav_cli_test_" + name);
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p;
-}
+fs::path scratch(const std::string& name) { return test::scratch_dir("cli_" + name); }
 
 RunResult run_ranav(const std::string& args) {
-  const fs::path log = fs::temp_directory_path() / ("ranav_cli_test_output_" + std::to_string(getpid()) + ".txt");
-  const std::string cmd = std::string("cd ") + RANAV_SOURCE_DIR + " && " + RANAV_BINARY + " " +
-                          args + " > " + log.string() + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  std::ifstream in(log);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ss.str()};
+  const test::CliResult r = test::run_ranav(args);
+  return {r.code, r.output};
 }
 
-/// Records without their timing fields (names containing "ms" or "wall").
-std::string deterministic_part(const fs::path& jsonl) {
-  std::string out;
-  for (const auto& r : read_trials_jsonl(jsonl.string(), false)) {
-    nlohmann::json j = to_json(r);
-    for (auto it = j.begin(); it != j.end();) {
-      if (it.key().find("_ms") != std::string::npos || it.key().find("wall") != std::string::npos)
-        it = j.erase(it);
-      else
-        ++it;
-    }
-    out += j.dump() + "\n";
-  }
-  return out;
-}
+std::string deterministic_part(const fs::path& jsonl) { return test::records_without_timings(jsonl); }
 
 const char* kSample = "scenarios/sample_standing_person.json";
 }  // namespace

@@ -10,37 +10,19 @@
 #include <unistd.h>
 
 #include "metrics/results_io.hpp"
+#include "tests/app/ranav_cli.hpp"
 
 namespace fs = std::filesystem;
 using namespace ranav;
 
 namespace {
 int ranav_quiet(const std::string& args, std::string* output = nullptr) {
-  const fs::path log = fs::temp_directory_path() / ("ranav_sweep_test_output_" + std::to_string(getpid()) + ".txt");
-  const std::string cmd = std::string("cd ") + RANAV_SOURCE_DIR + " && " + RANAV_BINARY + " " +
-                          args + " > " + log.string() + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  if (output) {
-    std::ifstream in(log);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    *output = ss.str();
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const test::CliResult r = test::run_ranav(args);
+  if (output) *output = r.output;
+  return r.code;
 }
 
-std::string without_timings(const fs::path& jsonl) {
-  std::string out;
-  for (const auto& r : read_trials_jsonl(jsonl.string(), false)) {
-    nlohmann::json j = to_json(r);
-    for (auto it = j.begin(); it != j.end();)
-      it = (it.key().find("_ms") != std::string::npos || it.key().find("wall") != std::string::npos)
-               ? j.erase(it)
-               : std::next(it);
-    out += j.dump() + "\n";
-  }
-  return out;
-}
+std::string without_timings(const fs::path& jsonl) { return test::records_without_timings(jsonl); }
 
 fs::path fresh_dir(const std::string& name) {
   const fs::path p = fs::temp_directory_path() / ("ranav_sweep_test_" + name);
