@@ -7,6 +7,9 @@
 # failed is kept in the artifacts folder printed at the end.
 #
 # Usage: tests/fuzz/run_bounded.sh [SECONDS_PER_TARGET]   (default 45)
+# The mutation seed is fixed (RANAV_FUZZ_SEED, default 1) so that a failure in
+# CI replays: the same code explores the same inputs in the same order, only
+# further on a faster machine.
 # Environment: RANAV_FUZZ_BUILD_DIR (default build-fuzz), RANAV_FUZZ_ARTIFACTS
 # (default a temporary folder), RANAV_FUZZ_TARGETS (default: every fuzz_* built).
 set -euo pipefail
@@ -27,7 +30,7 @@ trap 'rm -rf "$work"' EXIT
 artifacts=${RANAV_FUZZ_ARTIFACTS:-$(mktemp -d)}
 mkdir -p "$artifacts"
 bash tests/fuzz/make_seeds.sh "$work/seeds"
-limits=(-timeout=30 -rss_limit_mb=2048 -malloc_limit_mb=1024)
+limits=(-timeout=30 -rss_limit_mb=2048 -malloc_limit_mb=1024 -seed="${RANAV_FUZZ_SEED:-1}")
 export ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 
 status=0

@@ -188,6 +188,9 @@ PointCloud read_pcd(const std::string& path) {
       for (size_t i = 0; i < fields.size(); ++i) v[i] = load_binary(fields[i], bytes.data() + pos);
       pos += stride;
     } else {
+      // The size bound above counts bytes, not lines: a file can still end early.
+      if (pos >= bytes.size())
+        throw InputError(head + "data ends after " + std::to_string(n) + " of " + std::to_string(points) + " points");
       size_t eol = bytes.find('\n', pos);
       if (eol == std::string::npos) eol = bytes.size();
       std::istringstream ss(bytes.substr(pos, eol - pos));

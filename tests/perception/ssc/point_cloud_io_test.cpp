@@ -89,6 +89,12 @@ TEST_CASE("malformed clouds name the file and the place", "[ssc][cloud]") {
   std::ofstream(compressed) << "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nPOINTS 1\nDATA binary_compressed\n";
   CHECK_THROWS_WITH(read_pcd(compressed), Catch::Contains(compressed + ":7:"));
 
+  // Found by fuzz_pointcloud: enough bytes for two points but only one line.
+  const std::string short_ascii = temp_path("short.pcd");
+  std::ofstream(short_ascii) << "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nPOINTS 2\nDATA ascii\n"
+                                "1 2 3       ";
+  CHECK_THROWS_WITH(read_pcd(short_ascii), Catch::Contains(short_ascii) && Catch::Contains("after 1 of 2 points"));
+
   CHECK_THROWS_AS(read_point_cloud(temp_path("x.ply")), InputError);
-  for (const auto& p : {bin, huge, word, no_z, compressed}) fs::remove(p);
+  for (const auto& p : {bin, huge, word, no_z, compressed, short_ascii}) fs::remove(p);
 }
