@@ -121,6 +121,7 @@ bool LocalPlanner::make_plan(double t, const TrajectoryPoint& start, bool replan
   problem.v_max = limits_.v_max;
   problem.a_max = limits_.a_max;
   problem.end_vel = target_vel;
+  problem.frame_origin = start_;
   if (variant_.risk_term && snap && !snap->predicted.objects.empty()) {
     // errata 14: the active set of Jr is fixed before the solve.
     predicted = snap->predicted;

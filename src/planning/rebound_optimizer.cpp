@@ -140,6 +140,7 @@ ReboundResult ReboundOptimizer::optimize(UniformBspline& spline, const ReboundPr
   terms.start_time = t0;
   terms.collision = &pairs;
   terms.risk = risk_on ? problem.predicted : nullptr;
+  terms.frame_origin = problem.frame_origin;
 
   // Rebound: new pairs and a restart whenever the iterate enters an obstacle
   // no pair accounts for.
@@ -198,6 +199,7 @@ ReboundResult ReboundOptimizer::optimize(UniformBspline& spline, const ReboundPr
     const FitReference ref{UniformBspline(qr, spline.ts(), t0).knot_points()};
     CostTerms rt;
     rt.ts = spline.ts();
+    rt.frame_origin = problem.frame_origin;
     rt.start_time = t0;
     rt.fitness = &ref;
     rt.risk = terms.risk;

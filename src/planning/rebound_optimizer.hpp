@@ -66,6 +66,7 @@ struct ReboundProblem {
   double v_max = 2.0;
   double a_max = 3.0;
   Vec2 end_vel = Vec2::Zero();  // end velocity kept by time reallocation
+  Vec2 frame_origin = Vec2::Zero();  // the trial's start (CostTerms::frame_origin)
 };
 
 /// One back-end; keeps its guide-path search buffers between calls.

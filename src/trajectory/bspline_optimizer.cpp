@@ -31,9 +31,10 @@ void BsplineOptimizerParams::describe(ParamTable& t) {
         "absolute gradient tolerance of the rebound solve: stop when |g| <= eps", 0, 1e3);
   t.add("lbfgs_epsilon_refine", lbfgs_epsilon_refine,
         "gradient tolerance of the refinement solve", 0, 1e3);
-  t.add("lbfgs_epsilon_rel", lbfgs_epsilon_rel,
-        "also stop when |g| <= eps_rel |x|; EGO's liblbfgs test is |g| < eps max(1, |x|), i.e. "
-        "eps_rel = eps, which depends on where the map's origin is, hence 0 by default", 0, 1e3);
+  t.add("lbfgs_tolerance", lbfgs_tolerance,
+        "'ego': stop when |g| <= eps max(1, |x - start|) (EGO's liblbfgs test, x the free control points "
+        "measured from the trial's start, EGO's take-off origin); 'absolute': |g| <= eps",
+        {"ego", "absolute"});
   t.add("lbfgs_max_linesearch", lbfgs_max_linesearch, "line-search trials per iteration", 1, 1000);
   t.add("lbfgs_ftol", lbfgs_ftol, "sufficient-decrease constant of the strong Wolfe search", 1e-12, 0.5);
   t.add("lbfgs_wolfe", lbfgs_wolfe, "curvature constant of the strong Wolfe search", 1e-6, 1 - 1e-9);
@@ -51,7 +52,7 @@ LbfgsSettings BsplineOptimizerParams::lbfgs() const {
   s.memory = lbfgs_memory;
   s.max_iterations = lbfgs_max_iterations;
   s.epsilon = lbfgs_epsilon;
-  s.epsilon_rel = lbfgs_epsilon_rel;
+  s.epsilon_rel = lbfgs_tolerance == "ego" ? lbfgs_epsilon : 0.0;
   s.max_linesearch = lbfgs_max_linesearch;
   s.ftol = lbfgs_ftol;
   s.wolfe = lbfgs_wolfe;
@@ -112,11 +113,19 @@ OptimizeResult optimize(ControlPoints& q, const CostTerms& terms, const BsplineO
   }
   // The free control points are columns kBsplineDegree..n-kBsplineDegree-1,
   // contiguous in Eigen's column-major storage.
+  // The variables are the free points minus the frame origin, so that the
+  // relative stopping test measures |x| from the origin (the shift is exact
+  // when the origin is zero).
   const int offset = 2 * kBsplineDegree, len = 2 * n_free;
+  const Vec2 o = terms.frame_origin;
+  const auto to_points = [&](const Eigen::VectorXd& x, ControlPoints& dst) {
+    Eigen::Map<Eigen::VectorXd>(dst.data() + offset, len) = x;
+    dst.middleCols(kBsplineDegree, n_free).colwise() += o;
+  };
   ControlPoints work = q;
   ControlPoints grad(2, n);
   LbfgsObjective objective = [&](const Eigen::VectorXd& x, Eigen::VectorXd& gx, bool& stop) {
-    Eigen::Map<Eigen::VectorXd>(work.data() + offset, len) = x;
+    to_points(x, work);
     grad.setZero();
     const double f = evaluate_cost(work, terms, p, &grad).total;
     gx = Eigen::Map<const Eigen::VectorXd>(grad.data() + offset, len);
@@ -124,7 +133,8 @@ OptimizeResult optimize(ControlPoints& q, const CostTerms& terms, const BsplineO
     return f;
   };
   const LbfgsSettings settings = p.lbfgs();
-  Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(q.data() + offset, len);
+  ControlPoints shifted = q.middleCols(kBsplineDegree, n_free).colwise() - o;
+  Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(shifted.data(), len);
   for (;;) {
     LbfgsOutcome run = run_lbfgs(objective, x, settings);
     result.evaluations += run.evaluations;
@@ -140,7 +150,7 @@ OptimizeResult optimize(ControlPoints& q, const CostTerms& terms, const BsplineO
     if (run.status == LbfgsStatus::InvalidSettings) result.usable = false;
     break;
   }
-  Eigen::Map<Eigen::VectorXd>(q.data() + offset, len) = x;
+  to_points(x, q);
   result.final = evaluate_cost(q, terms, p, nullptr);
   return result;
 }

@@ -34,7 +34,11 @@ struct BsplineOptimizerParams {
   int lbfgs_max_iterations = 200;         // per (re)start
   double lbfgs_epsilon = 0.01;            // rebound solve (EGO)
   double lbfgs_epsilon_refine = 0.001;    // refinement solve (EGO)
-  double lbfgs_epsilon_rel = 0.0;         // |g| <= this x |x| also stops (liblbfgs / EGO: = epsilon)
+  // "ego": stop when |g| <= eps max(1, |x - o|), the test of EGO's liblbfgs
+  // (|g| / max(1, |x|) < eps) with x measured from CostTerms::frame_origin o
+  // (EGO's odometry frame starts at the take-off point) rather than from
+  // wherever a map file puts its origin; "absolute": |g| <= eps.
+  std::string lbfgs_tolerance = "ego";
   int lbfgs_max_linesearch = 20;
   double lbfgs_ftol = 1e-4;
   double lbfgs_wolfe = 0.9;
@@ -59,6 +63,8 @@ struct CostTerms {
   const AnchorPairs* collision = nullptr;
   const FitReference* fitness = nullptr;
   const PredictedObjects* risk = nullptr;
+  // Where the "ego" L-BFGS tolerance measures |x| from (the trial's start).
+  Vec2 frame_origin = Vec2::Zero();
 };
 
 /// Each term's unweighted value and the weighted total.

@@ -41,6 +41,8 @@ TEST_CASE("rebound solve clears a wall: Jc falls and dist0 is kept from the anch
   // Jc is a soft penalty: at EGO's weights the optimum balances it against
   // Js and stops short of dist0 (about 0.76 dist0 on this wall); EGO's
   // collision retry doubles lambda_c, which brings the plane distance to dist0.
+  // The absolute stopping test: this checks where the optimum lies, and EGO's
+  // relative test (about 9x looser here, |x| ~ 9 m) stops short of it.
   const ControlPoints q0 = straight_line(21);
   const AnchorPairs anchors = wall_anchors(q0);
   CostTerms terms;
@@ -51,6 +53,7 @@ TEST_CASE("rebound solve clears a wall: Jc falls and dist0 is kept from the anch
     ControlPoints q = q0;
     BsplineOptimizerParams p;  // EGO defaults
     p.lambda_collision = lambda_c;
+    p.lbfgs_tolerance = "absolute";
     const OptimizeResult r = optimize(q, terms, p);
     const double d = min_plane_distance(q, anchors);
     INFO("lambda_c " << lambda_c << " status " << to_string(r.status) << " evals "
@@ -77,6 +80,7 @@ TEST_CASE("a restart hook rebounds: new anchor pairs enter mid-solve", "[optimiz
   terms.ts = 0.24;
   terms.collision = &anchors;
   BsplineOptimizerParams p;
+  p.lbfgs_tolerance = "absolute";  // to the optimum, as in the test above
   int calls = 0;
   bool added = false;
   // The line is already smooth: only the hook's pairs make it move.
@@ -314,4 +318,45 @@ TEST_CASE("solve time of a typical problem", "[.bench]") {
               << static_cast<double>(evals) / reps << " evaluations (thread CPU time), final Jc "
               << jc << " Jr " << jr << ", " << to_string(status) << "\n";
   }
+}
+
+TEST_CASE("EGO's L-BFGS tolerance is relative to |x| measured from the frame origin, so moving the scene with the origin changes nothing", "[optimizer]") {
+  // The wall problem as it is, then shifted 1000 m with the frame origin
+  // shifted too: the same number of evaluations and the same points, up to
+  // the rounding of the shift.
+  const ControlPoints q0 = straight_line(21);
+  const AnchorPairs anchors = wall_anchors(q0);
+  CostTerms terms;
+  terms.ts = 0.24;
+  terms.collision = &anchors;
+  ControlPoints a = q0;
+  const OptimizeResult ra = optimize(a, terms, BsplineOptimizerParams{});
+
+  const Vec2 shift(1000.0, -1000.0);
+  ControlPoints b = q0.colwise() + shift;
+  AnchorPairs shifted_anchors = anchors;
+  for (auto& per_point : shifted_anchors)
+    for (AnchorPair& ap : per_point) ap.p += shift;
+  CostTerms moved = terms;
+  moved.collision = &shifted_anchors;
+  moved.frame_origin = shift;
+  const OptimizeResult rb = optimize(b, moved, BsplineOptimizerParams{});
+  CHECK(ra.evaluations == rb.evaluations);
+  CHECK(((b.colwise() - shift) - a).cwiseAbs().maxCoeff() < 1e-6);
+
+  // With the origin left at zero, |x| is about 1400 and the test 1400 times
+  // looser: the solve stops far earlier. That is the origin dependence of
+  // EGO's released test that frame_origin removes.
+  ControlPoints c = q0.colwise() + shift;
+  CostTerms far = moved;
+  far.frame_origin = Vec2::Zero();
+  const OptimizeResult rc = optimize(c, far, BsplineOptimizerParams{});
+  CHECK(rc.evaluations < ra.evaluations);
+
+  // The absolute test ignores |x|: at least as many evaluations as the relative one.
+  ControlPoints d = q0;
+  BsplineOptimizerParams absolute;
+  absolute.lbfgs_tolerance = "absolute";
+  const OptimizeResult rd = optimize(d, terms, absolute);
+  CHECK(rd.evaluations >= ra.evaluations);
 }
