@@ -12,6 +12,15 @@ namespace {
 nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
 }  // namespace
 
+std::vector<TruthObject> truth_objects(const World& world) {
+  std::vector<TruthObject> truth;
+  const auto& states = world.obstacle_states();
+  for (size_t i = 0; i < states.size(); ++i)
+    truth.push_back({static_cast<int>(i), world.obstacle(static_cast<int>(i)).cls, states[i].p, states[i].v,
+                     states[i].v.norm() > 0.0});
+  return truth;
+}
+
 nlohmann::json PerceptionSummary::to_json() const {
   return {{"tracked_objects", tracked_objects},
           {"matched_truth_objects", matched_truth_objects},

@@ -16,6 +16,7 @@
 
 #include "common/params.hpp"
 #include "perception/perceived_object.hpp"
+#include "world/world.hpp"
 
 namespace ranav {
 
@@ -27,6 +28,11 @@ struct TruthObject {
   Vec2 v = Vec2::Zero();
   bool moving = false;
 };
+
+/// Every obstacle of `world` as it is now, in scenario order; an obstacle
+/// counts as moving while its velocity is not zero (a sudden-start person
+/// before it walks is standing, Type III).
+std::vector<TruthObject> truth_objects(const World& world);
 
 struct PerceptionSummary {
   int tracked_objects = 0;

@@ -161,18 +161,7 @@ void TrialRun::measure_perception() {
   const Perception* perception = planner_->perception();
   if (!perception || !scan_ || scan_->t <= measured_scan_t_) return;
   measured_scan_t_ = scan_->t;
-  std::vector<TruthObject> truth;
-  const auto& states = world_.obstacle_states();
-  for (size_t i = 0; i < states.size(); ++i) {
-    TruthObject o;
-    o.id = static_cast<int>(i);
-    o.cls = s_.obstacles[i].cls;
-    o.p = states[i].p;
-    o.v = states[i].v;
-    o.moving = states[i].v.norm() > 0.0;
-    truth.push_back(o);
-  }
-  perception_measure_.add_frame(scan_->t, truth, perception->objects());
+  perception_measure_.add_frame(scan_->t, truth_objects(world_), perception->objects());
 }
 
 Vec2 TrialRun::command(const RobotState& st) {
@@ -241,11 +230,11 @@ void TrialRun::fly() {
                               std::to_string(st.t) + " s, before timeout_s");
       return;
     }
-    if (scans.due(st.t)) scan_ = lidar_.scan(world_, st.t);
-    if (plans.due(st.t)) {
-      plan(st);
-      if (ended_) return;
-    }
+    const bool scanned = scans.due(st.t);
+    if (scanned) scan_ = lidar_.scan(world_, st.t);
+    if (plans.due(st.t)) plan(st);
+    if (scanned && observer_) observer_->on_scan(world_, st, *scan_, planner_->perception());
+    if (ended_) return;
     if (!trajectory_ && st.t >= opt_.loop.no_trajectory_timeout_s) {
       end(Outcome::Failure, "planner produced no trajectory in " +
                                 std::to_string(opt_.loop.no_trajectory_timeout_s) + " s");

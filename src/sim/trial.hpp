@@ -32,7 +32,6 @@ struct TrialLoopParams {
 /// Settings of the loop itself (not of the world or the planner).
 struct TrialOptions {
   uint64_t master_seed = 1;
-  std::string trace_dir;  // when not empty, per-frame records are written there
   TrialLoopParams loop;
 };
 

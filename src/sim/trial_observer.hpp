@@ -18,6 +18,11 @@ class TrialObserver {
   /// `trajectory` the one being tracked (null before the first plan).
   virtual void on_step(const World& world, const RobotState& state, const Scan* scan,
                        const Trajectory* trajectory) = 0;
+  /// Called once per scan, after that step's planning call (if one was due), so that
+  /// `perception` (the planner's own; null for a planner without one) holds
+  /// what the planner had made of the scans by then.
+  virtual void on_scan(const World& world, const RobotState& state, const Scan& scan,
+                       const Perception* perception) {}
   /// Called once with the finished record.
   virtual void on_end(const TrialRecord& record) {}
 };

@@ -38,12 +38,7 @@ FlightResult fly_scenario(const std::string& path, int trial, double speed, doub
   for (int k = 0; k < 200; ++k) {
     if ((world.robot_position() - drawn.robot.goal).norm() < 0.3) break;
     tracker.update(lidar.scan(world, world.time()));
-    std::vector<TruthObject> truth;
-    for (int i = 0; i < static_cast<int>(world.obstacle_count()); ++i) {
-      const ObstacleState& st = world.obstacle_states()[static_cast<size_t>(i)];
-      truth.push_back({i, world.obstacle(i).cls, st.p, st.v, st.v.norm() > 0.0});
-    }
-    all.add_frame(world.time(), truth, tracker.objects());
+    all.add_frame(world.time(), truth_objects(world), tracker.objects());
     world.set_robot_velocity(dir * speed);
     for (int i = 0; i < steps_per_scan; ++i) world.step();
   }
