@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <iostream>
 #include <mutex>
 #include <set>
 #include <thread>
@@ -17,6 +18,7 @@
 #include "metrics/failure_analysis.hpp"
 #include "metrics/results_io.hpp"
 #include "sim/planner_registry.hpp"
+#include "sim/scan_trace.hpp"
 #include "sim/trial.hpp"
 
 namespace ranav {
@@ -37,6 +39,17 @@ std::vector<std::string> split_list(const std::string& s) {
 }
 
 namespace {
+
+/// Writes a trial's scan trace. A failure (the disk filled up) is reported
+/// and leaves the trial's record as it is: the trace only watched the trial.
+void write_trace(const std::string& dir, const TrialRecord& rec, const std::string& jsonl) {
+  const std::string name = rec.scenario + "_" + rec.planner + "_" + std::to_string(rec.trial) + ".trace.jsonl";
+  try {
+    write_file_atomic((fs::path(dir) / name).string(), jsonl);
+  } catch (const std::exception& e) {
+    std::cerr << "ranav: --trace: " << e.what() << "\n";
+  }
+}
 
 nlohmann::json planner_params(const Scenario& s, const std::string& planner) {
   auto it = s.planner.find(planner);
@@ -129,6 +142,7 @@ BatchResult run_batch(const std::vector<ScenarioVariant>& variants,
   if (options.shard_count < 1 || options.shard_index < 0 || options.shard_index >= options.shard_count)
     throw InputError("--shard: K/N needs 0 <= K < N");
   const std::vector<BatchJob> all = canonical_jobs(variants, planners, options.trials);
+  if (!options.trace_dir.empty()) ensure_directory(options.trace_dir);
   ensure_directory(options.out_dir);
   const std::string jsonl = (fs::path(options.out_dir) / "trials.jsonl").string();
 
@@ -194,7 +208,12 @@ BatchResult run_batch(const std::vector<ScenarioVariant>& variants,
     TrialOptions topt;
     topt.master_seed = options.seed;
     try {
-      return run_trial(variants[jobs[i].variant].scenario, jobs[i].planner, jobs[i].trial, topt);
+      const Scenario& scenario = variants[jobs[i].variant].scenario;
+      if (options.trace_dir.empty()) return run_trial(scenario, jobs[i].planner, jobs[i].trial, topt);
+      ScanTraceRecorder trace;
+      TrialRecord rec = run_trial(scenario, jobs[i].planner, jobs[i].trial, topt, &trace);
+      write_trace(options.trace_dir, rec, trace.jsonl());
+      return rec;
     } catch (const std::exception& e) {
       // run_trial turns planner faults into records itself; this is the last line of defence.
       return bare_record(i, Outcome::Error, e.what());

@@ -32,6 +32,9 @@ struct BatchOptions {
   int shard_count = 1;
   bool isolate = false;       // each trial in a child process (app/isolated_trials.hpp)
   IsolationLimits isolation;  // the caps of those children
+  /// When not empty, each trial's scan trace (sim/scan_trace.hpp) is written
+  /// to trace_dir/<scenario>_<planner>_<trial>.trace.jsonl.
+  std::string trace_dir;
   nlohmann::json describe = nlohmann::json::object();  // command-level settings for provenance
   std::string command_line;                            // for provenance
 };

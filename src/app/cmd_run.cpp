@@ -20,6 +20,9 @@ void register_run(CLI::App& app, int& exit_code) {
   cmd->add_option("--planner,-p", args->planner, "Planner name (see `ranav planners`)")
       ->capture_default_str();
   add_trial_options(cmd, args->trial, "results/runs/latest");
+  cmd->add_option("--trace", args->trial.trace_dir,
+                  "Folder for per-scan traces: robot state, true objects and the planner's perceived "
+                  "objects, one JSON line a scan, in DIR/<scenario>_<planner>_<trial>.trace.jsonl");
   add_render_failures_option(cmd, args->render_failures);
   cmd->callback([args, &exit_code] {
     const auto variants = load_variants({args->scenario}, args->trial.sets, {});

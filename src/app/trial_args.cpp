@@ -156,6 +156,7 @@ int run_and_report(const std::vector<ScenarioVariant>& variants,
   opt.resume = args.resume;
   opt.isolate = args.isolate;
   opt.isolation = args.isolation;
+  opt.trace_dir = args.trace_dir;
   std::tie(opt.shard_index, opt.shard_count) = parse_shard(args.shard);
   opt.describe = describe;
   opt.describe["sets"] = args.sets;

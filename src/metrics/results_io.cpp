@@ -40,6 +40,9 @@ void ensure_directory(const std::string& dir) {
     throw InputError(dir + ": exists and is not a directory");
   fs::create_directories(dir, ec);
   if (ec) throw InputError(dir + ": cannot create directory (" + ec.message() + ")");
+  // Found now rather than by the first write, after trials have run.
+  if (::access(dir.c_str(), W_OK | X_OK) != 0)
+    throw InputError(dir + ": directory is not writable (" + std::strerror(errno) + ")");
 }
 
 JsonlAppender::JsonlAppender(const std::string& path) : out_(path, std::ios::app), path_(path) {

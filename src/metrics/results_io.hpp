@@ -15,7 +15,8 @@ namespace ranav {
 /// std::runtime_error naming the path on failure.
 void write_file_atomic(const std::string& path, const std::string& content);
 
-/// Creates `dir` and its parents; throws InputError when it exists as a file.
+/// Creates `dir` and its parents; throws InputError when it exists as a
+/// file, cannot be created or is not writable.
 void ensure_directory(const std::string& dir);
 
 /// Appends one JSON line per record and flushes after each (thread-safe).
