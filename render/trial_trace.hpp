@@ -3,7 +3,8 @@
 // ground truth of the obstacles, what perception made of the scans, the latest
 // scan and the tracked trajectory). TraceRecorder is a TrialObserver: it only
 // reads, so a trial with a recorder has the same record as one without.
-// A trace serialises to JSON lines (one per frame) for `--trace`.
+// A trace serialises to JSON lines (one per frame) for `ranav render --trace`
+// (`ranav run --trace` writes the per-scan trace of sim/scan_trace.hpp).
 #pragma once
 #include <memory>
 #include <nlohmann/json.hpp>
