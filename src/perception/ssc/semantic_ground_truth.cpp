@@ -25,6 +25,17 @@ uint8_t ssc_class(SemanticClass c) {
   return kIgnore;
 }
 
+SemanticClass obstacle_class(uint8_t c) {
+  switch (c) {
+    case Building: return SemanticClass::Building;
+    case Wall: return SemanticClass::Wall;
+    case Tree: return SemanticClass::Tree;
+    case Vehicle: return SemanticClass::Vehicle;
+    case Person: return SemanticClass::Person;
+    default: return SemanticClass::Unknown;
+  }
+}
+
 namespace {
 double overlap(double a0, double a1, double b0, double b1) { return std::max(0.0, std::min(a1, b1) - std::max(a0, b0)); }
 /// A height above any grid.

@@ -6,6 +6,7 @@
 #include "perception/ssc/semantic_ground_truth.hpp"
 #include "perception/ssc/ssc_grid.hpp"
 #include "perception/ssc/voxelize.hpp"
+#include "tests/perception/ssc/small_grid.hpp"
 #include "tests/world/make_scenario.hpp"
 #include "world/world.hpp"
 
@@ -13,15 +14,7 @@ using namespace ranav;
 using namespace ranav::ssc;
 
 namespace {
-/// 16 x 16 x 8 voxels of 0.5 m; layer k spans [-0.25 + 0.5 k, 0.25 + 0.5 k).
-GridSpec small_grid() {
-  GridSpec g;
-  g.nx = g.ny = 16;
-  g.nz = 8;
-  g.voxel_m = 0.5;
-  g.z_min = -0.25;
-  return g;
-}
+GridSpec small_grid() { return test::small_ssc_grid(); }
 }  // namespace
 
 TEST_CASE("the default grid is 64 x 64 x 8 voxels of 0.4 m with the ground in layer 0", "[ssc]") {
