@@ -1,5 +1,7 @@
 #include "render/palette.hpp"
 
+#include "perception/ssc/semantic_ground_truth.hpp"
+
 namespace ranav {
 
 cv::Scalar class_bgr(SemanticClass c) {
@@ -12,6 +14,16 @@ cv::Scalar class_bgr(SemanticClass c) {
     case SemanticClass::Unknown: return {160, 80, 150};    // purple
   }
   return {128, 128, 128};
+}
+
+cv::Scalar ssc_class_bgr(uint8_t c) {
+  switch (c) {
+    case ssc::Empty: return {255, 255, 255};
+    case ssc::Ground: return {170, 215, 230};  // sand
+    case ssc::kIgnore: return {215, 215, 215};
+    default: break;
+  }
+  return class_bgr(ssc::obstacle_class(c));
 }
 
 cv::Scalar planner_bgr(size_t i) {

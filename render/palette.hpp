@@ -1,6 +1,7 @@
 // The colours every figure shares, so that a class or a planner looks the same
 // in the top-down view, the 3-D scene, the video and the charts.
 #pragma once
+#include <cstdint>
 #include <opencv2/core.hpp>
 #include <string>
 
@@ -10,6 +11,10 @@ namespace ranav {
 
 /// Fill colour (BGR) of a semantic class.
 cv::Scalar class_bgr(SemanticClass c);
+/// Colour (BGR) of a voxel class of semantic scene completion (ssc::SscClass,
+/// or 255 = ignore): the obstacle classes as class_bgr, empty white, ground
+/// sand, ignore light grey.
+cv::Scalar ssc_class_bgr(uint8_t c);
 /// Colour (BGR) of the i-th planner of a figure.
 cv::Scalar planner_bgr(size_t i);
 /// True for the classes that may move (person, vehicle, unknown): they are Type II or III.
