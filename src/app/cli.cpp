@@ -30,6 +30,7 @@ int run_cli(int argc, char** argv) {
   register_dataset(app, exit_code);
   register_train(app, exit_code);
   register_eval_ssc(app, exit_code);
+  register_perceive(app, exit_code);
   register_reproduce(app, exit_code);
   if (argc > 1 && argv[1][0] != '-') {
     std::vector<std::string> names;

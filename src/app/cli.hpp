@@ -24,6 +24,7 @@ void register_render(CLI::App& app, int& exit_code);
 void register_dataset(CLI::App& app, int& exit_code);
 void register_train(CLI::App& app, int& exit_code);
 void register_eval_ssc(CLI::App& app, int& exit_code);
+void register_perceive(CLI::App& app, int& exit_code);
 void register_reproduce(CLI::App& app, int& exit_code);
 
 }  // namespace ranav
