@@ -1,5 +1,5 @@
 // `ranav dataset --scenes N --out DIR [--seed S] [--poses-per-scene K]
-// [--set block.key=value]...`: generates procedural urban scenes and one SSC
+// [--clouds DIR] [--set block.key=value]...`: generates procedural urban scenes and one SSC
 // frame per sensor pose (perception/ssc/dataset_generator.hpp), writes the
 // dataset folder atomically, and prints the generation speed and the `raw`
 // row (the scan without completion) of what it wrote.
@@ -39,7 +39,7 @@ void register_dataset(CLI::App& app, int& exit_code) {
     int scenes = 0;
     int poses = 10;
     uint64_t seed = 1;
-    std::string out;
+    std::string out, clouds;
     std::vector<std::string> sets;
   };
   auto args = std::make_shared<Args>();
@@ -52,6 +52,9 @@ void register_dataset(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "Master seed (same seed and parameters, same bytes)")->capture_default_str();
   cmd->add_option("--out", args->out, "Dataset folder (replaced atomically when it holds a dataset)")->required();
+  cmd->add_option("--clouds", args->clouds,
+                  "Also write each frame's scan to this folder as a labelled binary PCD in the sensor frame, with "
+                  "poses.csv (the sensor heights), for `ranav perceive`");
   cmd->add_option("--set", args->sets,
                   "Override a parameter: block.key=value with block ssc (grid), lidar3d, tree, gt, scene or pose, "
                   "e.g. ssc.voxel_m=0.2 or scene.trees_max=20 (repeatable)");
@@ -61,10 +64,12 @@ void register_dataset(CLI::App& app, int& exit_code) {
     const nlohmann::json provenance = {{"command", joined_command_line()}};
     const double t0 = thread_cpu_seconds();
     const ssc::DatasetStats stats =
-        ssc::generate_dataset(params, args->scenes, args->poses, args->seed, args->out, provenance);
+        ssc::generate_dataset(params, args->scenes, args->poses, args->seed, args->out, provenance, args->clouds);
     const double cpu_s = thread_cpu_seconds() - t0;
     const SscConfusion raw = ssc::evaluate_raw(ssc::SscDataset::open(args->out));
     std::printf("wrote %zu frames of %zu scenes to %s\n", stats.frames, stats.scenes, args->out.c_str());
+    if (!args->clouds.empty())
+      std::printf("wrote %zu clouds and poses.csv to %s\n", stats.frames, args->clouds.c_str());
     std::printf("generation: %.2f s CPU, %.1f frames/s (one thread, writing included)\n", cpu_s,
                 cpu_s > 0.0 ? static_cast<double>(stats.frames) / cpu_s : 0.0);
     std::printf("raw scan without completion: IoU %.2f, precision %.2f, recall %.2f, mIoU %.2f (%%)\n",

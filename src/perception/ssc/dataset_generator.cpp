@@ -1,6 +1,11 @@
 #include "perception/ssc/dataset_generator.hpp"
 
+#include <cstdio>
+#include <iomanip>
+#include <sstream>
+
 #include "common/error.hpp"
+#include "metrics/results_io.hpp"
 #include "perception/ssc/scan_frame.hpp"
 #include "perception/ssc/ssc_dataset.hpp"
 #include "world/shape_geometry.hpp"
@@ -88,7 +93,7 @@ bool draw_pose(const World& world, const DatasetParams& p, RandomStream& rng, Ve
 }  // namespace
 
 DatasetStats generate_dataset(DatasetParams params, int scenes, int poses_per_scene, uint64_t seed,
-                              const std::string& out, const nlohmann::json& provenance) {
+                              const std::string& out, const nlohmann::json& provenance, const std::string& clouds_dir) {
   if (scenes < 1 || poses_per_scene < 1) throw InputError("ranav dataset: --scenes and --poses-per-scene must be >= 1");
   nlohmann::json generator = provenance;
   generator["seed"] = seed;
@@ -97,6 +102,9 @@ DatasetStats generate_dataset(DatasetParams params, int scenes, int poses_per_sc
   generator["params"] = params.to_json();
   SscDatasetWriter writer(out, params.grid, params.pose.free_channel, true, generator);
   DatasetStats stats;
+  std::ostringstream poses_csv;
+  poses_csv << "frame,scene,x,y,height\n" << std::setprecision(17);
+  if (!clouds_dir.empty()) ensure_directory(clouds_dir);
   for (int k = 0; k < scenes; ++k) {
     const uint64_t key = static_cast<uint64_t>(k);
     const Scenario scene = make_urban_scene(params.scene, RandomStream(seed, kStreamName, key, "scene"),
@@ -116,11 +124,18 @@ DatasetStats generate_dataset(DatasetParams params, int scenes, int poses_per_sc
       SscFrame f = make_frame(world, scan, params.grid, params.pose.free_channel, params.tree, params.gt);
       f.scene = k;
       writer.add(f);
+      if (!clouds_dir.empty()) {
+        char name[32];
+        std::snprintf(name, sizeof name, "/frame_%06zu.pcd", stats.frames);
+        write_pcd(clouds_dir + name, scan_cloud(scan), true);
+        poses_csv << stats.frames << "," << k << "," << pose.x() << "," << pose.y() << "," << pose.z() << "\n";
+      }
       ++stats.frames;
     }
     ++stats.scenes;
   }
   writer.commit();
+  if (!clouds_dir.empty()) write_file_atomic(clouds_dir + "/poses.csv", poses_csv.str());
   return stats;
 }
 

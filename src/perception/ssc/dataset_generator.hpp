@@ -54,8 +54,13 @@ struct DatasetStats {
 
 /// Generates scenes x poses_per_scene frames and writes the dataset to `out`
 /// atomically. `provenance` goes into meta.json's "generator" together with
-/// the seed, counts and every parameter.
+/// the seed, counts and every parameter. When `clouds_dir` is not empty, each
+/// frame's scan also goes there as a binary PCD (scan_cloud: the sensor
+/// frame, label = SSC class of the return), `frame_NNNNNN.pcd` in frame
+/// order, with `poses.csv` (frame, scene, x, y, height of the sensor): clouds
+/// for `ranav perceive`, whose --pose needs the height. Each file is atomic.
 DatasetStats generate_dataset(DatasetParams params, int scenes, int poses_per_scene, uint64_t seed,
-                              const std::string& out, const nlohmann::json& provenance);
+                              const std::string& out, const nlohmann::json& provenance,
+                              const std::string& clouds_dir = "");
 
 }  // namespace ranav::ssc

@@ -11,6 +11,22 @@ uint8_t return_class(const LidarReturn& r) {
   return c == kIgnore ? static_cast<uint8_t>(Empty) : c;
 }
 
+PointCloud scan_cloud(const Scan3D& scan) {
+  PointCloud cloud;
+  cloud.has_label = true;
+  for (const LidarReturn& r : scan.rays) {
+    if (!r.hit) continue;
+    const Vec3 p = r.point - scan.origin;
+    CloudPoint q;
+    q.x = static_cast<float>(p.x());
+    q.y = static_cast<float>(p.y());
+    q.z = static_cast<float>(p.z());
+    q.label = return_class(r);
+    cloud.points.push_back(q);
+  }
+  return cloud;
+}
+
 SscFrame voxelize_scan(const Scan3D& scan, const GridSpec& spec, bool free_channel) {
   const Vec3 centre(scan.origin.x(), scan.origin.y(), 0.0);
   std::vector<Vec3> points, ends;

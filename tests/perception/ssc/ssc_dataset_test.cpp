@@ -1,6 +1,8 @@
 // The dataset format: round trip, corrupted files named with their offset,
 // the raw baseline against a hand-computed confusion, and generation that is
-// deterministic and consistent between the LiDAR and the ground truth.
+// deterministic and consistent between the LiDAR and the ground truth, and
+// its scans as clouds that voxelise back into the same input.
+#include <algorithm>
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -9,6 +11,7 @@
 #include <unistd.h>
 
 #include "common/error.hpp"
+#include "perception/ssc/cloud_frame.hpp"
 #include "perception/ssc/dataset_generator.hpp"
 #include "perception/ssc/raw_baseline.hpp"
 #include "perception/ssc/ssc_dataset.hpp"
@@ -172,4 +175,35 @@ TEST_CASE("generated frames are deterministic and the scan agrees with the groun
   CHECK(free_and_hit == 0u);
   fs::remove_all(a);
   fs::remove_all(b);
+}
+
+TEST_CASE("a generated scan written as a cloud voxelises back into its frame's input", "[ssc][dataset][cloud]") {
+  DatasetParams p;
+  p.lidar.range_noise = 0.0;
+  const std::string data = temp_dir("clouds_data"), clouds = temp_dir("clouds");
+  generate_dataset(p, 1, 1, 5, data, {}, clouds);
+  const PointCloud cloud = read_point_cloud(clouds + "/frame_000000.pcd");
+  REQUIRE(cloud.has_label);
+  REQUIRE_FALSE(cloud.points.empty());
+  CHECK(std::any_of(cloud.points.begin(), cloud.points.end(), [](const CloudPoint& q) { return q.label == Ground; }));
+  std::ifstream csv(clouds + "/poses.csv");
+  std::string header, row;
+  std::getline(csv, header);
+  std::getline(csv, row);
+  CHECK(header == "frame,scene,x,y,height");
+  SensorPose pose;
+  pose.height = std::stod(row.substr(row.rfind(',') + 1));
+  const SscFrame f = SscDataset::open(data).load(0);
+  CHECK(pose.height == Approx(f.sensor_z));
+  const SscFrame g = voxelize_cloud(cloud, p.grid, pose, false);
+  // The cloud is float32: a point within rounding of a voxel face may cross it.
+  size_t occupied = 0, differ = 0;
+  for (size_t i = 0; i < f.input.size(); ++i) {
+    occupied += f.input[i];
+    differ += f.input[i] != g.input[i];
+  }
+  CHECK(occupied > 100u);
+  CHECK(differ <= occupied / 200);
+  fs::remove_all(data);
+  fs::remove_all(clouds);
 }
