@@ -113,6 +113,7 @@ RiskSnapshot WorldModel::risk_snapshot(const Vec2& a, const Vec2& b) const {
       s.half_extent = Vec2(params_.occlusion_sigma_m, params_.occlusion_sigma_m);
       s.cls = SemanticClass::Person;  // what may step out of the shadow
       s.type = ObstacleType::III_TemporarilyStatic;
+      s.weight = c.weight;
       sources.push_back(s);
     }
   }

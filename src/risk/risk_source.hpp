@@ -15,6 +15,7 @@ struct RiskSource {
   Vec2 velocity = Vec2::Zero();                // m/s; used by Type II only
   SemanticClass cls = SemanticClass::Unknown;  // semantic class (weight k per class)
   ObstacleType type = ObstacleType::I_Static;  // paper's type (model and weight per type)
+  double weight = 1.0;                         // multiplies the class and type weight k (occlusion corners)
 };
 
 }  // namespace ranav

@@ -5,7 +5,7 @@
 namespace ranav {
 
 SourceRisk::SourceRisk(const RiskSource& s, const RiskParams& params) {
-  const double k = params.weight(s.cls, s.type);
+  const double k = params.weight(s.cls, s.type) * s.weight;
   dynamic_ = s.type == ObstacleType::II_Moving;
   if (dynamic_) {
     // The clamp is at least the obstacle's own size: risk inside its body is

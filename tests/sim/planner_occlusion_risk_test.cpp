@@ -69,6 +69,10 @@ TEST_CASE("ranav's risk map is raised behind a building corner that hides space"
   // The corner sources are local: far from both silhouette corners the change is small.
   const Vec2 far(2.0, -2.5);
   CHECK(risk_at(*on, far) - risk_at(*off, far) < 0.01 * (risk_at(*on, shadow) - risk_at(*off, shadow)));
+  // occlusion_weight scales the corners' contribution (it once had no effect).
+  const auto doubled = after_first_scan("ranav", {{"occlusion_weight", 2.0}});
+  const double added = risk_at(*on, shadow) - risk_at(*off, shadow);
+  CHECK(risk_at(*doubled, shadow) - risk_at(*off, shadow) == Approx(2.0 * added).epsilon(1e-9));
 }
 
 TEST_CASE("ego gets no occlusion risk: no such key, no perception", "[sim][occlusion]") {
