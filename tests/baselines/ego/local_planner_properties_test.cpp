@@ -54,12 +54,22 @@ TEST_CASE("ego keeps at least dist0 from static obstacles on open ground", "[ego
     REQUIRE(r.outcome == Outcome::Success);
     CHECK(r.min_clearance_m >= dist0);
   }
-  // Known shortfall: passing the corner of a 2 x 2 m block, the soft e^3
-  // penalty leaves the robot a few centimetres inside dist0 (0.48 m measured).
-  const TrialRecord r = run_trial(test::block_scene(), "ego", 0, TrialOptions());
-  INFO(describe(r));
-  REQUIRE(r.outcome == Outcome::Success);
-  CHECK(r.min_clearance_m >= 0.9 * dist0);
+  // Known shortfall at the corner of a 2 x 2 m block. With EGO's released
+  // L-BFGS stopping test (|g| <= 0.01 max(1, |x|), |x| some tens of metres
+  // here) the rebound solve stops while the soft e^3 penalty still leaves the
+  // path well inside dist0 (0.24 m measured): EGO's behaviour, kept for the
+  // comparison; the robot still passes free. The absolute test solves on to
+  // a few centimetres inside dist0 (0.48 m measured).
+  const TrialRecord released = run_trial(test::block_scene(), "ego", 0, TrialOptions());
+  INFO(describe(released));
+  REQUIRE(released.outcome == Outcome::Success);
+  CHECK(released.min_clearance_m >= 0.4 * dist0);
+  Scenario absolute = test::block_scene();
+  absolute.planner["ego"]["lbfgs_tolerance"] = "absolute";
+  const TrialRecord solved = run_trial(absolute, "ego", 0, TrialOptions());
+  INFO(describe(solved));
+  REQUIRE(solved.outcome == Outcome::Success);
+  CHECK(solved.min_clearance_m >= 0.9 * dist0);
 }
 
 TEST_CASE("ranav keeps more clearance from a standing person than from a tree of the same size",

@@ -13,15 +13,6 @@ TrialRecord fly(const Scenario& s, const std::string& planner) {
   TrialOptions opt;
   return run_trial(s, planner, 0, opt);
 }
-
-void report(const TrialRecord& r) {
-  INFO(r.scenario << " " << r.planner << ": " << to_string(r.outcome) << " " << r.message
-                  << " flight " << r.flight_s << " s, clearance " << r.min_clearance_m
-                  << " m, replans " << r.replans << ", p50 " << r.plan_ms_p50 << " ms, p99 "
-                  << r.plan_ms_p99 << " ms");
-  CHECK(true);
-}
-
 }  // namespace
 
 TEST_CASE("every local planner flies around a wall, through a gap and past a standing person",
