@@ -37,6 +37,7 @@ void GridPlanner::reset(const RobotState& start, const Vec2& goal, const RobotLi
   goal_cell_ = map_->cell_of(goal);
   current_.reset();
   have_scan_ = false;
+  pending_changes_ = nullptr;
   last_scan_t_ = last_plan_t_ = 0.0;
   goal_blocked_scans_ = no_path_scans_ = 0;
   on_reset();
@@ -75,15 +76,23 @@ bool GridPlanner::escape(Cell& c) const {
   return best >= 0;
 }
 
+void GridPlanner::integrate(const Scan& scan) {
+  if (!map_ || (have_scan_ && !(scan.t > last_scan_t_))) return;
+  pending_changes_ = &map_->update(scan);
+  have_scan_ = true;
+  last_scan_t_ = scan.t;
+}
+
 PlanResult GridPlanner::plan(const PlannerInput& in) {
   using Status = PlanResult::Status;
   if (!map_) return fail(Status::Failed, "plan() before reset()");
   if (!in.scan) return fail(Status::Failed, "no scan yet");
-  const bool new_scan = !have_scan_ || in.scan->t > last_scan_t_;
+  integrate(*in.scan);
+  const bool new_scan = pending_changes_ != nullptr;
   if (new_scan) {
-    on_map_changed(map_->update(*in.scan));
-    have_scan_ = true;
-    last_scan_t_ = in.scan->t;
+    // The search's own repair (D* Lite's vertex updates) is planning work.
+    on_map_changed(*pending_changes_);
+    pending_changes_ = nullptr;
     goal_blocked_scans_ = map_->cell_in_collision(goal_cell_) ? goal_blocked_scans_ + 1 : 0;
   }
   const bool due = !current_ || params_.replan_period_s <= 0.0 ||

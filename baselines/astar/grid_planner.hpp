@@ -46,6 +46,7 @@ class GridPlanner : public Planner {
   explicit GridPlanner(const GridPlannerParams& params) : params_(params) {}
   double rate_hz() const override { return params_.rate_hz; }
   void reset(const RobotState& start, const Vec2& goal, const RobotLimits& limits) override;
+  void integrate(const Scan& scan) override;
   PlanResult plan(const PlannerInput& in) override;
 
   /// The occupancy grid as last updated (null before reset()).
@@ -73,6 +74,7 @@ class GridPlanner : public Planner {
   std::shared_ptr<const UniformBspline> current_;
   double last_scan_t_ = 0.0;
   bool have_scan_ = false;
+  const std::vector<CellChange>* pending_changes_ = nullptr;  // of a scan integrated, not yet planned on
   double last_plan_t_ = 0.0;
   int goal_blocked_scans_ = 0;
   int no_path_scans_ = 0;

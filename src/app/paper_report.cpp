@@ -261,9 +261,12 @@ void timings_section(std::ostringstream& md, const ReproduceReport& rep) {
      << "to run and are the only part of this report that does.\n\n";
   md << "**Planning time** per planning call that ran a search or an optimisation (the execution checks "
         "between them are left out), thread CPU time in ms pooled over the trials, beside the paper's (another "
-        "machine and a 3-D map, so only the ratio to EGO-Planner compares):\n\n";
-  md << "| Scene | Method | calls | mean | p50 | p99 | max | Paper | Ours / EGO (p50) | Paper / EGO |\n"
-        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+        "machine and a 3-D map, so only the ratio to EGO-Planner compares). Mapping and perception (the "
+        "occupancy map, clustering, tracking: `Planner::integrate`, once per scan) are outside it, as in the "
+        "papers; their mean per scan is the last column:\n\n";
+  md << "| Scene | Method | calls | mean | p50 | p99 | max | Paper | Ours / EGO (p50) | Paper / EGO | "
+        "perception per scan (mean) |\n"
+        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& scene : paper_scenes()) {
     const SummaryRow* ego = find_row(rep.closed_loop.rows, scene, "ego");
     const PaperClosedLoopRow* pego = find_paper(scene, "ego");
@@ -271,11 +274,21 @@ void timings_section(std::ostringstream& md, const ReproduceReport& rep) {
       const SummaryRow* t = find_row(rep.closed_loop.rows, scene, planner);
       if (!t || t->replan_calls == 0) continue;
       const PaperClosedLoopRow* p = find_paper(scene, planner);
+      double integrate_sum = 0.0;
+      int integrate_n = 0;
+      for (const auto& r : rep.closed_loop.records) {
+        if (r.scenario != scene || r.planner != planner) continue;
+        auto it = r.extra.find("integrate_ms_mean");
+        if (it == r.extra.end() || !it->is_number()) continue;
+        integrate_sum += it->get<double>();
+        ++integrate_n;
+      }
       md << "| " << scene << " | `" << planner << "` | " << t->replan_calls << " | " << fmt("%.3f", t->replan_ms_mean)
          << " | " << fmt("%.3f", t->replan_ms_p50) << " | " << fmt("%.3f", t->replan_ms_p99) << " | "
          << fmt("%.3f", t->replan_ms_max) << " | " << (p ? fmt("%.3f", p->plan_ms) : "-") << " | "
          << (ego && ego->replan_ms_p50 > 0.0 ? fmt("%.2f", t->replan_ms_p50 / ego->replan_ms_p50) : "-") << " | "
-         << (p && pego ? fmt("%.2f", p->plan_ms / pego->plan_ms) : "-") << " |\n";
+         << (p && pego ? fmt("%.2f", p->plan_ms / pego->plan_ms) : "-") << " | "
+         << (integrate_n ? fmt("%.3f", integrate_sum / integrate_n) : "-") << " |\n";
     }
   }
   md << "\n**Simulation speed**: simulated seconds per CPU second of the whole trial (world, sensing, "

@@ -150,12 +150,15 @@ PlanResult LocalPlanner::plan(const PlannerInput& in) {
   return r;
 }
 
+void LocalPlanner::integrate(const Scan& scan) {
+  if (!world_ || scan.t == last_scan_t_) return;
+  world_->update(scan);
+  last_scan_t_ = scan.t;
+}
+
 PlanResult LocalPlanner::step(const PlannerInput& in) {
   if (!world_) reset(in.state, in.goal, in.limits);
-  if (in.scan && in.scan->t != last_scan_t_) {
-    world_->update(*in.scan);
-    last_scan_t_ = in.scan->t;
-  }
+  if (in.scan) integrate(*in.scan);
   PlanResult keep;
   if (last_scan_t_ < 0.0) return keep;  // nothing seen yet
   const double t = in.t;

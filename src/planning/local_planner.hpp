@@ -69,6 +69,7 @@ class LocalPlanner : public Planner {
   LocalPlanner(LocalPlannerParams params, LocalPlannerVariant variant);
 
   void reset(const RobotState& start, const Vec2& goal, const RobotLimits& limits) override;
+  void integrate(const Scan& scan) override;
   double rate_hz() const override { return params_.fsm.rate_hz; }
   PlanResult plan(const PlannerInput& in) override;
 

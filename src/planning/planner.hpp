@@ -71,6 +71,13 @@ class Planner {
   virtual void reset(const RobotState& start, const Vec2& goal, const RobotLimits& limits) {}
   /// Planning calls per simulated second.
   virtual double rate_hz() const = 0;
+  /// Called by the trial loop with each new scan, before that call's plan():
+  /// the mapping and perception stage (occupancy map, clustering, tracking).
+  /// It is timed apart from plan() because the papers' planning time leaves
+  /// it out (EGO-Planner maps in its own callback). A planner that is only
+  /// given the scan through PlannerInput (as in unit tests) integrates it in
+  /// plan() instead; either way a scan is integrated once.
+  virtual void integrate(const Scan& scan) {}
   virtual PlanResult plan(const PlannerInput& in) = 0;
   /// The planner's perception, if it keeps one, so that the trial loop can
   /// measure it against the truth (never the other way round).

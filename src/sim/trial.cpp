@@ -108,6 +108,8 @@ class TrialRun {
   double min_clearance_ = std::numeric_limits<double>::infinity();
   std::vector<double> plan_ms_;
   std::vector<double> replan_ms_;  // the calls that ran a search or an optimisation
+  std::vector<double> integrate_ms_;  // Planner::integrate, once per scan
+  double integrated_scan_t_ = -std::numeric_limits<double>::infinity();
   PerceptionMeasure perception_measure_;
   double measured_scan_t_ = -1.0;
   bool ended_ = false;
@@ -136,6 +138,12 @@ void TrialRun::plan(const RobotState& st) {
   in.goal = s_.robot.goal;
   in.limits = limits_;
   in.scan = scan_ ? &*scan_ : nullptr;
+  if (scan_ && scan_->t > integrated_scan_t_) {
+    integrated_scan_t_ = scan_->t;
+    const double t0 = thread_cpu_seconds();
+    planner_->integrate(*scan_);
+    integrate_ms_.push_back((thread_cpu_seconds() - t0) * 1e3);
+  }
   const double cpu0 = thread_cpu_seconds();
   PlanResult r = planner_->plan(in);
   plan_ms_.push_back((thread_cpu_seconds() - cpu0) * 1e3);
@@ -280,6 +288,13 @@ void TrialRun::summarise() {
   rec_.extra["replan_ms_p99"] = percentile(replan_ms_, 99);
   rec_.extra["replan_ms_max"] = percentile(replan_ms_, 100);
   rec_.extra["replan_ms_samples"] = replan_ms_;
+  // Mapping and perception per scan (Planner::integrate), outside plan_ms.
+  rec_.extra["integrate_ms_mean"] =
+      integrate_ms_.empty() ? 0.0
+                            : std::accumulate(integrate_ms_.begin(), integrate_ms_.end(), 0.0) /
+                                  static_cast<double>(integrate_ms_.size());
+  rec_.extra["integrate_ms_p50"] = percentile(integrate_ms_, 50);
+  rec_.extra["integrate_ms_p99"] = percentile(integrate_ms_, 99);
 }
 
 }  // namespace

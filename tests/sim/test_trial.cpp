@@ -2,10 +2,13 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "sensing/lidar2d.hpp"
 #include "sim/planner_registry.hpp"
 #include "sim/trial.hpp"
 #include "sim/trial_observer.hpp"
 #include "tests/sim/reference_scenario.hpp"
+#include "tests/world/make_scenario.hpp"
+#include "world/world.hpp"
 
 using namespace ranav;
 using namespace ranav::test;
@@ -84,4 +87,43 @@ TEST_CASE("an observer sees every step without changing the trial", "[sim][obser
   // Scans at 10 Hz from t = 0; the final state is observed before the loop
   // would take another scan.
   CHECK(c.scans == static_cast<long>(std::ceil(watched.flight_s * s.sensor.rate_hz - 1e-9)));
+}
+
+TEST_CASE("mapping and perception are timed apart from planning, and the split changes no plan", "[sim][trial]") {
+  Scenario s = empty_scenario("integrate");
+  s.bounds_min = Vec2(-5, -12);
+  s.bounds_max = Vec2(25, 12);
+  s.sensor.range = 10.0;
+  s.sensor.resolution_deg = 0.5;
+  s.obstacles.push_back(box("wall", SemanticClass::Wall, Vec2(10, 0), Vec2(0.2, 3.0)));
+  for (const std::string planner : {"ego", "ranav", "astar", "dstar"}) {
+    INFO(planner);
+    // The trial loop calls integrate() once per scan and records its time.
+    const TrialRecord r = run_trial(s, planner, 0, TrialOptions{});
+    INFO(to_string(r.outcome) << ": " << r.message);
+    REQUIRE(r.outcome == Outcome::Success);
+    CHECK(r.extra.at("integrate_ms_mean").get<double>() > 0.0);
+    CHECK(r.extra.at("replan_calls").get<int>() > 0);
+
+    // A scan given only through PlannerInput is integrated by plan(): the
+    // same plan as integrate() then plan().
+    World world(s);
+    Lidar2D lidar(s.sensor, RandomStream(1, s.name, 0, "sensor"));
+    const Scan scan = lidar.scan(world, 0.0);
+    PlannerInput in;
+    in.state.p = s.robot.start;
+    in.goal = s.robot.goal;
+    in.limits.radius = s.robot.radius;
+    in.scan = &scan;
+    std::unique_ptr<Planner> split = find_planner(planner).make(nlohmann::json::object());
+    std::unique_ptr<Planner> whole = find_planner(planner).make(nlohmann::json::object());
+    split->reset(in.state, in.goal, in.limits);
+    whole->reset(in.state, in.goal, in.limits);
+    split->integrate(scan);
+    const PlanResult a = split->plan(in);
+    const PlanResult b = whole->plan(in);
+    REQUIRE(a.trajectory);
+    REQUIRE(b.trajectory);
+    for (double t = 0.0; t < 2.0; t += 0.25) CHECK(a.trajectory->sample(t).p == b.trajectory->sample(t).p);
+  }
 }
