@@ -77,10 +77,15 @@ RAStarResult RiskInformedAStar::search(const Grid2D<uint8_t>& occ, const RiskGri
   const double lambda = params_.lambda, alpha = params_.alpha;
   const bool use_guidance = mode == RAStarMode::Paper && alpha != 0.0;
 
-  // O(1) risk lookups: the risk map's own cells, or a one-off resampling.
-  const RiskSample* samples;
+  // O(1) risk lookups: the risk map's own cells (a lazy map computes a cell
+  // when the search first reads it), or a one-off resampling.
+  const RiskSample* samples = nullptr;
+  const RiskGridMap* lazy = nullptr;
   if (same_geometry(occ, risk)) {
-    samples = &risk.sample(0);
+    if (risk.lazy())
+      lazy = &risk;
+    else
+      samples = &risk.sample(0);
   } else {
     resampled_.resize(N);
     for (size_t i = 0; i < N; ++i) {
@@ -90,6 +95,8 @@ RAStarResult RiskInformedAStar::search(const Grid2D<uint8_t>& occ, const RiskGri
     }
     samples = resampled_.data();
   }
+
+  const auto sample = [&](size_t i) -> const RiskSample& { return lazy ? lazy->sample(i) : samples[i]; };
 
   begin_search(N);
   const uint8_t* blocked = occ.data().data();
@@ -161,11 +168,11 @@ RAStarResult RiskInformedAStar::search(const Grid2D<uint8_t>& occ, const RiskGri
         // Edge cost len (1 + lambda R(mid)), R(mid) bilinear at the step's midpoint.
         double r_mid;
         if (diagonal)
-          r_mid = 0.25 * (samples[e.index].risk + samples[ni].risk +
-                          samples[static_cast<size_t>(cy) * W + nx].risk +
-                          samples[static_cast<size_t>(ny) * W + cx].risk);
+          r_mid = 0.25 * (sample(e.index).risk + sample(ni).risk +
+                          sample(static_cast<size_t>(cy) * W + nx).risk +
+                          sample(static_cast<size_t>(ny) * W + cx).risk);
         else
-          r_mid = 0.5 * (samples[e.index].risk + samples[ni].risk);
+          r_mid = 0.5 * (sample(e.index).risk + sample(ni).risk);
         step = len * (1.0 + lambda * r_mid);
       }
       const double g_new = cur.g + step;
@@ -175,7 +182,7 @@ RAStarResult RiskInformedAStar::search(const Grid2D<uint8_t>& occ, const RiskGri
       const Vec2 p_next = center(nx, ny);
       double f = g_new + heuristic(nx, ny, p_next);
       if (mode == RAStarMode::Paper) {
-        const RiskSample& rs = samples[ni];
+        const RiskSample& rs = sample(ni);
         // Eq. 9: f = g + h + lambda R(p) + alpha G(p), G by eq. 10-12.
         double G = 0.0;
         if (use_guidance)

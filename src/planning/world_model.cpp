@@ -95,6 +95,8 @@ RiskSnapshot WorldModel::risk_snapshot(const Vec2& a, const Vec2& b) const {
   RiskParams rp = params_.risk;
   rp.resolution = g.resolution();
   snap.risk = RiskGridMap(w, h, g.resolution(), origin, rp);
+  // The search and the initialisation read a fraction of the window.
+  snap.risk.set_lazy();
   // All sources rasterised at once: the same sums in the same order as adding
   // them one by one, without recomputing the cells where their windows overlap.
   std::vector<RiskSource> sources;

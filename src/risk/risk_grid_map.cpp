@@ -85,6 +85,11 @@ void RiskGridMap::index_erase(int id) {
 
 void RiskGridMap::recompute(const CellWindow& w) {
   if (w.empty()) return;
+  if (lazy_) {
+    for (int y = w.y0; y <= w.y1; ++y)
+      std::fill_n(stale_.begin() + static_cast<std::ptrdiff_t>(samples_.index(w.x0, y)), w.x1 - w.x0 + 1, 1);
+    return;
+  }
   const CellWindow b = blocks_of(w);
   std::vector<const Slot*> touching;
   for (int by = b.y0; by <= b.y1; ++by) {
@@ -184,6 +189,39 @@ void RiskGridMap::remove_source(int id) {
   slot.window = CellWindow();
 }
 
+void RiskGridMap::compute_cell(size_t index) const {
+  // recompute()'s sum for one cell: the bucket's sources in ascending id.
+  const int x = static_cast<int>(index % static_cast<size_t>(samples_.width()));
+  const int y = static_cast<int>(index / static_cast<size_t>(samples_.width()));
+  const Vec2 p = samples_.cell_center({x, y});
+  double r = 0.0;
+  Vec2 g = Vec2::Zero();
+  for (const int id : buckets_[static_cast<size_t>(y / kBlock) * blocks_x_ + x / kBlock]) {
+    const Slot& s = slots_[id];
+    if (!s.window.contains(x, y)) continue;
+    Vec2 gi;
+    r += s.model.value_and_gradient(p, &gi);  // eq. 7
+    g += gi;                                   // eq. 8
+  }
+  RiskSample& cell = samples_.at_index(index);
+  cell.risk = r;
+  cell.gradient = g;
+  stale_[index] = 0;
+}
+
+void RiskGridMap::set_lazy() {
+  if (lazy_) return;
+  lazy_ = true;
+  stale_.assign(samples_.size(), 0);  // every cell is up to date now
+}
+
+const Grid2D<RiskSample>& RiskGridMap::samples() const {
+  if (lazy_)
+    for (size_t i = 0; i < stale_.size(); ++i)
+      if (stale_[i]) compute_cell(i);
+  return samples_;
+}
+
 void RiskGridMap::rebuild() {
   CellWindow all;
   all.x0 = 0;
@@ -233,8 +271,9 @@ double RiskGridMap::risk_at(const Vec2& p) const {
   double tx, ty;
   axis_weights((p.x() - samples_.origin().x()) / res - 0.5, samples_.width(), &x0, &x1, &tx);
   axis_weights((p.y() - samples_.origin().y()) / res - 0.5, samples_.height(), &y0, &y1, &ty);
-  const double a = samples_(x0, y0).risk * (1.0 - tx) + samples_(x1, y0).risk * tx;
-  const double b = samples_(x0, y1).risk * (1.0 - tx) + samples_(x1, y1).risk * tx;
+  const auto at = [&](int x, int y) -> const RiskSample& { return sample(samples_.index(x, y)); };
+  const double a = at(x0, y0).risk * (1.0 - tx) + at(x1, y0).risk * tx;
+  const double b = at(x0, y1).risk * (1.0 - tx) + at(x1, y1).risk * tx;
   return a * (1.0 - ty) + b * ty;
 }
 
@@ -245,8 +284,9 @@ Vec2 RiskGridMap::gradient_at(const Vec2& p) const {
   double tx, ty;
   axis_weights((p.x() - samples_.origin().x()) / res - 0.5, samples_.width(), &x0, &x1, &tx);
   axis_weights((p.y() - samples_.origin().y()) / res - 0.5, samples_.height(), &y0, &y1, &ty);
-  const Vec2 a = samples_(x0, y0).gradient * (1.0 - tx) + samples_(x1, y0).gradient * tx;
-  const Vec2 b = samples_(x0, y1).gradient * (1.0 - tx) + samples_(x1, y1).gradient * tx;
+  const auto at = [&](int x, int y) -> const RiskSample& { return sample(samples_.index(x, y)); };
+  const Vec2 a = at(x0, y0).gradient * (1.0 - tx) + at(x1, y0).gradient * tx;
+  const Vec2 b = at(x0, y1).gradient * (1.0 - tx) + at(x1, y1).gradient * tx;
   return a * (1.0 - ty) + b * ty;
 }
 

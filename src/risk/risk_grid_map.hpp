@@ -10,7 +10,14 @@
 // operations in the same order as a full rebuild, so the two agree bit for bit.
 // A bucket index (square blocks of kBlock cells, each listing in ascending id
 // the sources whose windows reach it) keeps a cell's candidate list short.
+//
+// A lazy map (set_lazy) only marks the cells a change touches and computes a
+// cell when it is first read, with the same sum in the same order: a search
+// that reads a fraction of the map pays for that fraction, and every value is
+// bit for bit the eager one. Reading fills a cache, so a lazy map must not be
+// read from two threads at once.
 #pragma once
+#include <cstdint>
 #include <vector>
 
 #include "common/geometry.hpp"
@@ -57,19 +64,26 @@ class RiskGridMap {
   void remove_source(int id);
   /// Recomputes every cell from the live sources.
   void rebuild();
+  /// Lazy from now on: cells are computed when first read (see above).
+  void set_lazy();
+  bool lazy() const { return lazy_; }
 
   /// R at a cell (O(1)).
-  double risk(const Cell& c) const { return samples_[c].risk; }
+  double risk(const Cell& c) const { return sample(samples_.index(c.x, c.y)).risk; }
   /// grad R at a cell (O(1)).
-  const Vec2& gradient(const Cell& c) const { return samples_[c].gradient; }
+  const Vec2& gradient(const Cell& c) const { return sample(samples_.index(c.x, c.y)).gradient; }
   /// The sample at a flat cell index (O(1)).
-  const RiskSample& sample(size_t index) const { return samples_.at_index(index); }
+  const RiskSample& sample(size_t index) const {
+    if (lazy_ && stale_[index]) compute_cell(index);
+    return samples_.at_index(index);
+  }
   /// R at a world point, bilinear between cell centres (clamped at the border; 0 on an empty map).
   double risk_at(const Vec2& p) const;
   /// grad R at a world point, bilinear interpolation of the analytic cell gradients.
   Vec2 gradient_at(const Vec2& p) const;
 
-  const Grid2D<RiskSample>& samples() const { return samples_; }
+  /// Every cell (a lazy map computes the stale ones first).
+  const Grid2D<RiskSample>& samples() const;
   int width() const { return samples_.width(); }
   int height() const { return samples_.height(); }
   double resolution() const { return samples_.resolution(); }
@@ -98,10 +112,13 @@ class RiskGridMap {
   void index_erase(int id);
   int push_slot(const RiskSource& s);
   void recompute(const CellWindow& w);
+  void compute_cell(size_t index) const;
   void check_id(int id, const char* what) const;
 
   RiskParams params_;
-  Grid2D<RiskSample> samples_;
+  mutable Grid2D<RiskSample> samples_;
+  bool lazy_ = false;
+  mutable std::vector<uint8_t> stale_;  // lazy: 1 where the cell awaits computation
   std::vector<Slot> slots_;
   int blocks_x_ = 0, blocks_y_ = 0;
   std::vector<std::vector<int>> buckets_;  // per block, ascending source ids

@@ -173,3 +173,59 @@ TEST_CASE("risk grid: a source writes only into its window; bad ids are rejected
   const int far = map.add_source(s);
   CHECK(map.window(far).empty());
 }
+
+TEST_CASE("risk grid: a lazy map computes on read the same values as an eager one, bit for bit", "[risk]") {
+  RiskParams params;
+  RiskGridMap eager(200, 150, 0.1, Vec2::Zero(), params);
+  RiskGridMap lazy(200, 150, 0.1, Vec2::Zero(), params);
+  lazy.set_lazy();
+  RandomStream rng(77);
+  const size_t cells = 200 * 150;
+  const auto same_cell = [&](size_t i) {
+    const RiskSample& x = eager.sample(i);
+    const RiskSample& y = lazy.sample(i);
+    return std::memcmp(&x.risk, &y.risk, sizeof(double)) == 0 &&
+           std::memcmp(x.gradient.data(), y.gradient.data(), 2 * sizeof(double)) == 0;
+  };
+  std::vector<int> ids;
+  std::vector<RiskSource> first;
+  for (int i = 0; i < 10; ++i) first.push_back(random_source(rng));
+  ids = eager.add_sources(first);
+  CHECK(lazy.add_sources(first) == ids);
+  int mismatches = 0;
+  for (int step = 0; step < 30; ++step) {
+    // Reads between the changes, so that some cells are cached when a later
+    // change makes them stale again.
+    for (int k = 0; k < 500; ++k)
+      if (!same_cell(rng.index(cells))) ++mismatches;
+    const int op = static_cast<int>(rng.index(3));
+    if (op == 0) {
+      const RiskSource s = random_source(rng);
+      ids.push_back(eager.add_source(s));
+      lazy.add_source(s);
+    } else if (op == 1 && !ids.empty()) {
+      const size_t j = rng.index(ids.size());
+      RiskSource s = eager.source(ids[j]);
+      s.position += Vec2(rng.uniform(-0.7, 0.7), rng.uniform(-0.7, 0.7));
+      eager.update_source(ids[j], s);
+      lazy.update_source(ids[j], s);
+    } else if (!ids.empty()) {
+      const size_t j = rng.index(ids.size());
+      eager.remove_source(ids[j]);
+      lazy.remove_source(ids[j]);
+      ids.erase(ids.begin() + static_cast<long>(j));
+    }
+  }
+  CHECK(mismatches == 0);
+  for (size_t i = cells; i-- > 0;) {
+    if (!same_cell(i)) ++mismatches;
+  }
+  CHECK(mismatches == 0);
+  // Bilinear lookups and the whole grid go through the same cache.
+  for (int k = 0; k < 200; ++k) {
+    const Vec2 p(rng.uniform(0.0, 20.0), rng.uniform(0.0, 15.0));
+    CHECK(eager.risk_at(p) == lazy.risk_at(p));
+    CHECK(eager.gradient_at(p) == lazy.gradient_at(p));
+  }
+  CHECK(bit_identical(eager, lazy));
+}
