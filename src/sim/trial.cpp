@@ -110,6 +110,7 @@ class TrialRun {
   std::vector<double> replan_ms_;  // the calls that ran a search or an optimisation
   std::vector<double> integrate_ms_;  // Planner::integrate, once per scan
   double integrated_scan_t_ = -std::numeric_limits<double>::infinity();
+  std::string last_failure_;  // the planner's last failed call, for the record's message
   PerceptionMeasure perception_measure_;
   double measured_scan_t_ = -1.0;
   bool ended_ = false;
@@ -157,8 +158,10 @@ void TrialRun::plan(const RobotState& st) {
         ++rec_.replans;
       }
       break;
-    case PlanResult::Status::Keep:
-    case PlanResult::Status::Failed: break;
+    case PlanResult::Status::Keep: break;
+    case PlanResult::Status::Failed:
+      if (!r.message.empty()) last_failure_ = r.message;
+      break;
     case PlanResult::Status::Infeasible:
       end(Outcome::Failure, "planner: infeasible" + (r.message.empty() ? "" : ": " + r.message));
       break;
@@ -245,7 +248,8 @@ void TrialRun::fly() {
     if (ended_) return;
     if (!trajectory_ && st.t >= opt_.loop.no_trajectory_timeout_s) {
       end(Outcome::Failure, "planner produced no trajectory in " +
-                                std::to_string(opt_.loop.no_trajectory_timeout_s) + " s");
+                                std::to_string(opt_.loop.no_trajectory_timeout_s) + " s" +
+                                (last_failure_.empty() ? "" : " (last failed call: " + last_failure_ + ")"));
       return;
     }
     const Vec2 v_next = command(st);
