@@ -29,5 +29,5 @@ cmake --build build-asan -j "$jobs" --target "${targets[@]}"
 built=$(date +%s)
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
-ctest --test-dir build-asan --output-on-failure -j "$jobs" -R "^($regex): " "$@"
+ctest --test-dir build-asan --output-on-failure -j "$jobs" -R "^($regex):" "$@"
 echo "test-sanitize: clean; build $((built - start)) s, tests $(( $(date +%s) - built )) s ($modules)"

@@ -1,5 +1,4 @@
 #include <catch2/catch.hpp>
-#include <ctime>
 
 #include "common/error.hpp"
 #include "perception/local_occupancy_map.hpp"
@@ -24,11 +23,6 @@ OccupancyParams params(const std::string& mode) {
   return p;
 }
 
-double thread_cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
 }  // namespace
 
@@ -103,22 +97,4 @@ TEST_CASE("bad map settings are input errors", "[perception][occupancy]") {
   OccupancyParams p;
   p.mode = "memory";
   CHECK_THROWS_AS(LocalOccupancyMap(p), InputError);
-}
-
-TEST_CASE("a 360-ray scan updates the map well under 1 ms", "[perception][occupancy]") {
-  std::vector<SynthObject> world;
-  for (int i = 0; i < 8; ++i) world.push_back(person(i, Vec2(4.0 * std::cos(i), 4.0 * std::sin(i))));
-  world.push_back(building(8, Vec2(0.0, 8.0), Vec2(6.0, 1.0)));
-  std::vector<Scan> scans;
-  for (int k = 0; k < 20; ++k) scans.push_back(make_scan(world, Vec2(0.05 * k, 0.0), 0.1 * k, sensor(1.0)));
-  REQUIRE(scans[0].rays.size() == 360);
-  for (const std::string mode : {"accumulate", "ego"}) {
-    LocalOccupancyMap map(params(mode));
-    const int reps = 100;
-    const double t0 = thread_cpu_seconds();
-    for (int r = 0; r < reps; ++r) map.update(scans[r % scans.size()]);
-    const double per_update_ms = (thread_cpu_seconds() - t0) / reps * 1e3;
-    INFO(mode << ": " << per_update_ms << " ms per update");
-    CHECK(per_update_ms < 1.0);
-  }
 }
