@@ -86,6 +86,24 @@ UniformBspline fit_and_pin(const std::vector<Vec2>& pts, const FrontEndRequest& 
 
 std::optional<UniformBspline> EgoFrontEnd::initial_trajectory(const FrontEndRequest& req) {
   const double ts_nominal = params_.ctrl_pt_dist / req.v_max * params_.ts_factor;
+  if (!req.previous && req.via) {
+    // EGO's retry through a random point. EGO fits one minimum-snap
+    // polynomial through the three points with half the time on each side;
+    // here two quintics meet at the point with the mean velocity.
+    const Vec2& via = *req.via;
+    const double dist = (via - req.start.p).norm() + (req.target - via).norm();
+    const double T = std::max(trapezoid_duration(dist, req.v_max, req.a_max), 1e-3);
+    const Vec2 v_via = (req.target - req.start.p) / T;
+    const Quintic first(req.start.p, req.start.v, req.start.a, via, v_via, Vec2::Zero(), 0.5 * T);
+    const Quintic second(via, v_via, Vec2::Zero(), req.target, req.target_vel, Vec2::Zero(), 0.5 * T);
+    const int k = 2 * std::max((params_.min_segments + 1) / 2, static_cast<int>(std::ceil(0.5 * T / ts_nominal)));
+    const double ts = T / k;
+    std::vector<Vec2> pts;
+    pts.reserve(k + 1);
+    for (int i = 0; i <= k / 2; ++i) pts.push_back(first.at(0.5 * T * i / (k / 2)));
+    for (int i = 1; i <= k / 2; ++i) pts.push_back(second.at(0.5 * T * i / (k / 2)));
+    return fit_and_pin(pts, req, ts);
+  }
   if (!req.previous) {
     const double dist = (req.target - req.start.p).norm();
     const double T = std::max(trapezoid_duration(dist, req.v_max, req.a_max), 1e-3);

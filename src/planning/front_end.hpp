@@ -40,6 +40,7 @@ struct FrontEndRequest {
   double v_max = 2.0;
   double a_max = 3.0;
   const RiskSnapshot* risk = nullptr;    // the risk of the region (RA-Nav front ends)
+  std::optional<Vec2> via;               // a fresh path passes here (EGO's random retry)
 };
 
 /// A strategy that makes the initial trajectory.

@@ -21,6 +21,12 @@ void FsmParams::describe(ParamTable& t) {
         1e6);
   t.add("progress_epsilon", progress_epsilon, "approach to the goal that counts as progress [m]",
         0, 100);
+  t.add("random_retry", random_retry,
+        "from the second consecutive fresh-plan attempt on, pass through a random point beside the "
+        "start-target midpoint (EGO: on)");
+  t.add("random_retry_scale", random_retry_scale,
+        "lateral range of that point as a fraction of |start - target|, before EGO's growth with the "
+        "failure count (EGO: 0.8)", 0, 10);
 }
 
 const char* to_string(FsmState s) {
@@ -57,6 +63,8 @@ void LocalPlanner::reset(const RobotState& start, const Vec2& goal, const RobotL
   next_safety_t_ = start.t;
   best_goal_dist_ = (goal - start.p).norm();
   best_goal_time_ = start.t;
+  consecutive_failures_ = 0;
+  gen_failed_last_ = false;
 }
 
 Vec2 LocalPlanner::local_target(const Vec2& p) const {
@@ -89,9 +97,26 @@ PlanResult LocalPlanner::ok() {
   return r;
 }
 
-bool LocalPlanner::make_plan(double t, const TrajectoryPoint& start, bool replan,
-                             std::string& why) {
+Vec2 LocalPlanner::random_via(const Vec2& start) {
+  const Vec2 target = local_target(start);
+  const Vec2 d = target - start;
+  const Vec2 side = d.norm() > 0.0 ? Vec2(-d.y(), d.x()) / d.norm() : Vec2(0.0, 1.0);
+  // EGO's growth: about half the range after one failure, nearly all of it after many.
+  const double growth = 0.989 - 0.978 / (consecutive_failures_ + 0.989);
+  const double u = rng_.uniform01() - 0.5;
+  return 0.5 * (start + target) + u * d.norm() * params_.fsm.random_retry_scale * growth * side;
+}
+
+bool LocalPlanner::make_plan(double t, const TrajectoryPoint& start, bool replan, std::string& why,
+                             const std::optional<Vec2>& via) {
   planned_ = true;
+  const bool made = make_plan_once(t, start, replan, why, via);
+  consecutive_failures_ = made ? 0 : consecutive_failures_ + 1;
+  return made;
+}
+
+bool LocalPlanner::make_plan_once(double t, const TrajectoryPoint& start, bool replan, std::string& why,
+                                  const std::optional<Vec2>& via) {
   const Vec2 target = local_target(start.p);
   Vec2 target_vel = Vec2::Zero();
   const double brake = limits_.v_max * limits_.v_max / (2.0 * limits_.a_max);
@@ -103,6 +128,7 @@ bool LocalPlanner::make_plan(double t, const TrajectoryPoint& start, bool replan
   req.target = target;
   req.target_vel = target_vel;
   req.previous = replan ? traj_.get() : nullptr;
+  req.via = via;
   req.v_max = limits_.v_max;
   req.a_max = limits_.a_max;
   std::optional<RiskSnapshot> snap;
@@ -211,10 +237,14 @@ PlanResult LocalPlanner::step(const PlannerInput& in) {
       [[fallthrough]];
     case FsmState::GenNewTraj: {
       TrajectoryPoint start{in.state.p, in.state.v, in.state.a};
-      if (make_plan(t, start, false, why)) {
+      std::optional<Vec2> via;
+      if (params_.fsm.random_retry && gen_failed_last_) via = random_via(start.p);
+      if (make_plan(t, start, false, why, via)) {
+        gen_failed_last_ = false;
         state_ = FsmState::ExecTraj;
         return ok();
       }
+      gen_failed_last_ = true;
       failed.message = why;
       return failed;
     }

@@ -35,6 +35,12 @@ struct FsmParams {
   double stop_speed = 0.1;           // m/s below which the emergency stop has ended
   double give_up_after_s = 10.0;     // s without getting closer to the goal before the plan is infeasible
   double progress_epsilon = 0.5;     // m closer to the goal that counts as progress
+  // EGO's retry: from the second consecutive GEN_NEW_TRAJ call on, the fresh
+  // initial path passes through a random point beside the start-target
+  // midpoint (released EGO: on; offset scale 0.8 x (0.989 - 0.978 / (n + 0.989))
+  // x |start - target|, n the consecutive failures).
+  bool random_retry = true;
+  double random_retry_scale = 0.8;
   void describe(ParamTable& t);
 };
 
@@ -68,6 +74,7 @@ class LocalPlanner : public Planner {
  public:
   LocalPlanner(LocalPlannerParams params, LocalPlannerVariant variant);
 
+  void set_random_stream(const RandomStream& stream) override { rng_ = stream; }
   void reset(const RobotState& start, const Vec2& goal, const RobotLimits& limits) override;
   void integrate(const Scan& scan) override;
   double rate_hz() const override { return params_.fsm.rate_hz; }
@@ -81,7 +88,12 @@ class LocalPlanner : public Planner {
 
  private:
   /// Front end + back-end from `start` at time t; stores the result in traj_.
-  bool make_plan(double t, const TrajectoryPoint& start, bool replan, std::string& why);
+  bool make_plan(double t, const TrajectoryPoint& start, bool replan, std::string& why,
+                 const std::optional<Vec2>& via = std::nullopt);
+  bool make_plan_once(double t, const TrajectoryPoint& start, bool replan, std::string& why,
+                      const std::optional<Vec2>& via);
+  /// EGO's random intermediate point for a retried fresh plan from `start`.
+  Vec2 random_via(const Vec2& start);
   PlanResult ok();
   /// One FSM step; plan() adds whether it called make_plan().
   PlanResult step(const PlannerInput& in);
@@ -100,6 +112,9 @@ class LocalPlanner : public Planner {
   double next_safety_t_ = 0.0;
   double best_goal_dist_ = 0.0, best_goal_time_ = 0.0;
   bool planned_ = false;  // make_plan() ran in the current call
+  RandomStream rng_{0, "", 0, "planner"};
+  int consecutive_failures_ = 0;  // make_plan() failures since the last success (EGO's count)
+  bool gen_failed_last_ = false;  // the previous GEN_NEW_TRAJ call failed
 };
 
 }  // namespace ranav

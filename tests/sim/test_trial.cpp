@@ -129,10 +129,10 @@ TEST_CASE("mapping and perception are timed apart from planning, and the split c
 }
 
 TEST_CASE("a trial whose planner never produces a trajectory is a failure naming the planner's last reason", "[sim][trial]") {
-  // A 4 m wall 6 m ahead of the start with the goal 6 m behind it: EGO's
-  // rebound leaves the straight initial path in the wall on every call (an
-  // EGO limitation this benchmark reproduces; released EGO retries with a
-  // random intermediate waypoint, which `ego` does not have yet).
+  // A 4 m wall 6 m ahead of the start with the goal 6 m behind it: with
+  // EGO's released stopping test the rebound of ranav-rastar leaves its
+  // R-A* path in the wall on every call (with the absolute test, or ego's
+  // random retry, it gets through).
   Scenario s = empty_scenario("wall_ahead");
   s.bounds_min = Vec2(-5, -10);
   s.bounds_max = Vec2(25, 10);
@@ -140,7 +140,7 @@ TEST_CASE("a trial whose planner never produces a trajectory is a failure naming
   s.sensor.resolution_deg = 0.5;
   s.robot.goal = Vec2(12, 0);
   s.obstacles.push_back(box("wall", SemanticClass::Wall, Vec2(6, 0), Vec2(0.2, 2.0)));
-  const TrialRecord r = run_trial(s, "ego", 0, TrialOptions{});
+  const TrialRecord r = run_trial(s, "ranav-rastar", 0, TrialOptions{});
   CHECK(r.outcome == Outcome::Failure);
   CHECK_THAT(r.message, Catch::StartsWith("planner produced no trajectory in 3") &&
                             Catch::Contains("(last failed call: back end: collision after rebound)"));
