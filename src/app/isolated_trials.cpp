@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <csignal>
 #include <cstring>
 #include <new>
@@ -101,11 +102,15 @@ std::string crash_reason(int status, const IsolationLimits& limits) {
   return "the child ended with wait status " + std::to_string(status);
 }
 
+using Clock = std::chrono::steady_clock;
+
 struct Child {
   pid_t pid = -1;
   int fd = -1;
   size_t index = 0;
   std::string out;
+  Clock::time_point deadline = Clock::time_point::max();
+  bool wall_killed = false;  // killed by the parent at its wall-clock cap
 };
 
 /// Kills and reaps the children still running when the parent leaves early
@@ -142,6 +147,7 @@ Child spawn(size_t index, const IsolationLimits& limits, const std::function<Tri
   c.pid = pid;
   c.fd = fds[0];
   c.index = index;
+  if (limits.wall_s > 0) c.deadline = Clock::now() + std::chrono::seconds(limits.wall_s);
   return c;
 }
 
@@ -153,6 +159,8 @@ TrialRecord collect(Child& c, const IsolationLimits& limits,
   while (::waitpid(c.pid, &status, 0) < 0) {
     if (errno != EINTR) throw std::runtime_error(std::string("--isolate: waitpid: ") + std::strerror(errno));
   }
+  if (c.wall_killed)
+    return crashed(c.index, "wall-clock cap of " + std::to_string(limits.wall_s) + " s (--child-wall-s) reached");
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && !c.out.empty() && c.out.back() == '\n') {
     const nlohmann::json j = nlohmann::json::parse(c.out, nullptr, false);
     if (!j.is_discarded()) {
@@ -182,7 +190,22 @@ void run_isolated(size_t count, int parallel, const IsolationLimits& limits,
     while (running.size() < width && next < count) running.push_back(spawn(next++, limits, trial));
     std::vector<pollfd> fds(running.size());
     for (size_t k = 0; k < running.size(); ++k) fds[k] = {running[k].fd, POLLIN, 0};
-    if (::poll(fds.data(), fds.size(), -1) < 0) {
+    // Wake up for the nearest wall-clock cap; a killed child's pipe then ends.
+    int timeout_ms = -1;
+    const Clock::time_point now = Clock::now();
+    for (const Child& c : running) {
+      if (c.wall_killed || c.deadline == Clock::time_point::max()) continue;
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(c.deadline - now).count();
+      const int ms = static_cast<int>(std::clamp<long long>(left, 0, 1 << 30));
+      timeout_ms = timeout_ms < 0 ? ms : std::min(timeout_ms, ms);
+    }
+    const int ready = ::poll(fds.data(), fds.size(), timeout_ms);
+    for (Child& c : running)
+      if (!c.wall_killed && Clock::now() >= c.deadline) {
+        ::kill(c.pid, SIGKILL);
+        c.wall_killed = true;
+      }
+    if (ready < 0) {
       if (errno == EINTR) continue;
       throw std::runtime_error(std::string("--isolate: poll: ") + std::strerror(errno));
     }

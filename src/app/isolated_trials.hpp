@@ -23,6 +23,11 @@ namespace ranav {
 struct IsolationLimits {
   int memory_mb = 4096;  // RLIMIT_AS of each child, MB of address space; 0 = no cap
   int cpu_s = 3600;      // RLIMIT_CPU of each child, s (SIGXCPU, then SIGKILL 1 s later); 0 = no cap
+  // Wall-clock cap of each child, s (SIGKILL from the parent); 0 = no cap.
+  // For a child that blocks without using CPU, which cpu_s never stops. The
+  // parent's clock only decides when to give up on a child, never a trial's
+  // outcome otherwise.
+  int wall_s = 7200;
 };
 
 /// Runs trial(i) for every i in [0, count) in child processes, at most

@@ -61,6 +61,10 @@ void add_trial_options(CLI::App* cmd, TrialArgs& args, const std::string& defaul
                   "With --isolate: CPU-time cap of each child (RLIMIT_CPU), s; 0 = none")
       ->check(CLI::Range(0, 1 << 30))
       ->capture_default_str();
+  cmd->add_option("--child-wall-s", args.isolation.wall_s,
+                  "With --isolate: wall-clock cap of each child, s (for a child that blocks without using CPU); 0 = none")
+      ->check(CLI::Range(0, 1 << 30))
+      ->capture_default_str();
 }
 
 std::vector<ScenarioVariant> load_variants(const std::vector<std::string>& paths,

@@ -19,7 +19,7 @@ struct TrialArgs {
   bool resume = false;
   std::string shard;  // "K/N"; empty = from SLURM_ARRAY_TASK_ID / SLURM_ARRAY_TASK_COUNT, else 0/1
   bool isolate = false;       // --isolate: each trial in a child process
-  IsolationLimits isolation;  // --child-mem-mb, --child-cpu-s
+  IsolationLimits isolation;  // --child-mem-mb, --child-cpu-s, --child-wall-s
   std::string trace_dir;      // --trace (ranav run only): folder of per-scan trace files
 };
 

@@ -7,11 +7,13 @@
 #include <stdexcept>
 #include <vector>
 
+#include <unistd.h>
+
 namespace ranav {
 
 void FaultInjection::describe(ParamTable& t) {
   t.add("fault_mode", mode, "TEST FACILITY: how the chosen trial misbehaves",
-        {"none", "throw", "nan", "overflow", "segfault", "abort", "alloc", "spin"});
+        {"none", "throw", "nan", "overflow", "segfault", "abort", "alloc", "spin", "block"});
   t.add("fault_trial", trial, "TEST FACILITY: the trial index that faults (-1 = none)", -1, 1e9);
 }
 
@@ -77,6 +79,10 @@ class FaultyPlanner : public Planner {
         hoard_.emplace_back(new char[kBlock]);
         std::memset(hoard_.back().get(), 1, kBlock);
       }
+    }
+    if (mode_ == "block") {
+      // Waits for ever without using CPU (a deadlock, a read that never returns).
+      for (;;) ::pause();
     }
     if (mode_ == "spin") {
       volatile unsigned long counter = 0;

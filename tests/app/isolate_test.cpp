@@ -140,3 +140,17 @@ TEST_CASE("the --child-cpu-s cap stops a trial that spins and the next trial sti
   CHECK(recs[1].outcome != Outcome::Crash);
   CHECK(recs[1].outcome != Outcome::Error);
 }
+
+TEST_CASE("the --child-wall-s cap stops a trial that blocks without using CPU and the next trial still runs") {
+  const fs::path dir = scratch_dir("isolate_block");
+  const CliResult run = run_ranav(
+      "run scenarios/sample_standing_person.json --planner straight --trials 2 --isolate --child-wall-s 2 "
+      "--set planner.straight.fault_mode=block --set planner.straight.fault_trial=0 --out " + dir.string());
+  REQUIRE(run.code == 0);
+  const auto recs = read_trials_jsonl((dir / "trials.jsonl").string(), false);
+  REQUIRE(recs.size() == 2);
+  CHECK(recs[0].outcome == Outcome::Crash);
+  CHECK(recs[0].message == "wall-clock cap of 2 s (--child-wall-s) reached");
+  CHECK(recs[1].outcome != Outcome::Crash);
+  CHECK(recs[1].outcome != Outcome::Error);
+}
