@@ -89,13 +89,23 @@ TEST_CASE("an observer sees every step without changing the trial", "[sim][obser
   CHECK(c.scans == static_cast<long>(std::ceil(watched.flight_s * s.sensor.rate_hz - 1e-9)));
 }
 
-TEST_CASE("mapping and perception are timed apart from planning, and the split changes no plan", "[sim][trial]") {
-  Scenario s = empty_scenario("integrate");
+namespace {
+/// A 0.4 m thick wall of half length `half_length` across the start-goal
+/// line at x = `x`, seen by a 10 m, 0.5 deg scanner.
+Scenario wall_ahead(const std::string& name, double x, double half_length, const Vec2& goal) {
+  Scenario s = empty_scenario(name);
   s.bounds_min = Vec2(-5, -12);
   s.bounds_max = Vec2(25, 12);
   s.sensor.range = 10.0;
   s.sensor.resolution_deg = 0.5;
-  s.obstacles.push_back(box("wall", SemanticClass::Wall, Vec2(10, 0), Vec2(0.2, 3.0)));
+  s.robot.goal = goal;
+  s.obstacles.push_back(box("wall", SemanticClass::Wall, Vec2(x, 0), Vec2(0.2, half_length)));
+  return s;
+}
+}  // namespace
+
+TEST_CASE("mapping and perception are timed apart from planning, and the split changes no plan", "[sim][trial]") {
+  const Scenario s = wall_ahead("integrate", 10.0, 3.0, Vec2(20, 0));
   for (const std::string planner : {"ego", "ranav", "astar", "dstar"}) {
     INFO(planner);
     // The trial loop calls integrate() once per scan and records its time.
@@ -133,13 +143,7 @@ TEST_CASE("a trial whose planner never produces a trajectory is a failure naming
   // EGO's released stopping test the rebound of ranav-rastar leaves its
   // R-A* path in the wall on every call (with the absolute test, or ego's
   // random retry, it gets through).
-  Scenario s = empty_scenario("wall_ahead");
-  s.bounds_min = Vec2(-5, -10);
-  s.bounds_max = Vec2(25, 10);
-  s.sensor.range = 10.0;
-  s.sensor.resolution_deg = 0.5;
-  s.robot.goal = Vec2(12, 0);
-  s.obstacles.push_back(box("wall", SemanticClass::Wall, Vec2(6, 0), Vec2(0.2, 2.0)));
+  const Scenario s = wall_ahead("wall_ahead", 6.0, 2.0, Vec2(12, 0));
   const TrialRecord r = run_trial(s, "ranav-rastar", 0, TrialOptions{});
   CHECK(r.outcome == Outcome::Failure);
   CHECK_THAT(r.message, Catch::StartsWith("planner produced no trajectory in 3") &&
