@@ -116,6 +116,15 @@ class TrialRun {
   bool ended_ = false;
 };
 
+/// Timing samples as stored in the record: at 0.1 us, finer than the
+/// clock's run-to-run noise, so that a 40-trial results file stays a few MB
+/// (the statistics are computed from the unrounded samples).
+std::vector<double> stored_samples(const std::vector<double>& ms) {
+  std::vector<double> out(ms.size());
+  std::transform(ms.begin(), ms.end(), out.begin(), [](double x) { return std::round(x * 1e4) / 1e4; });
+  return out;
+}
+
 RobotState TrialRun::state() const {
   RobotState st;
   st.t = world_.time();
@@ -272,7 +281,7 @@ void TrialRun::summarise() {
   const double cap = (s_.bounds_max - s_.bounds_min).norm();
   rec_.min_clearance_m = std::clamp(min_clearance_, 0.0, cap);
   rec_.trajectory_hash = hash_.hex();
-  rec_.plan_ms_samples = plan_ms_;
+  rec_.plan_ms_samples = stored_samples(plan_ms_);
   if (planner_->perception()) rec_.extra["perception"] = perception_measure_.summary().to_json();
   if (!plan_ms_.empty()) {
     rec_.plan_ms_mean = std::accumulate(plan_ms_.begin(), plan_ms_.end(), 0.0) / static_cast<double>(plan_ms_.size());
@@ -291,7 +300,7 @@ void TrialRun::summarise() {
   rec_.extra["replan_ms_p90"] = percentile(replan_ms_, 90);
   rec_.extra["replan_ms_p99"] = percentile(replan_ms_, 99);
   rec_.extra["replan_ms_max"] = percentile(replan_ms_, 100);
-  rec_.extra["replan_ms_samples"] = replan_ms_;
+  rec_.extra["replan_ms_samples"] = stored_samples(replan_ms_);
   // Mapping and perception per scan (Planner::integrate), outside plan_ms.
   rec_.extra["integrate_ms_mean"] =
       integrate_ms_.empty() ? 0.0
