@@ -200,8 +200,9 @@ void run_isolated(size_t count, int parallel, const IsolationLimits& limits,
       timeout_ms = timeout_ms < 0 ? ms : std::min(timeout_ms, ms);
     }
     const int ready = ::poll(fds.data(), fds.size(), timeout_ms);
+    const Clock::time_point woke = Clock::now();
     for (Child& c : running)
-      if (!c.wall_killed && Clock::now() >= c.deadline) {
+      if (!c.wall_killed && woke >= c.deadline) {
         ::kill(c.pid, SIGKILL);
         c.wall_killed = true;
       }

@@ -8,6 +8,7 @@
 #include <cstdint>
 
 #include "baselines/astar/astar.hpp"
+#include "tests/bench/grid_problems.hpp"
 #include "baselines/dstar/dstar_lite.hpp"
 
 namespace {
@@ -17,30 +18,8 @@ using namespace ranav;
 // Cells a robot's sensor would see change: this many steps ahead on its path.
 constexpr size_t kChangeAhead = 10;
 
-uint64_t splitmix(uint64_t& s) {
-  uint64_t z = (s += 0x9E3779B97F4A7C15ull);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
-
-struct Problem {
-  Grid2D<uint8_t> grid;
-  Cell start;
-  Cell goal;
-};
-
-// An n x n grid with `percent` % blocked cells (fixed seed), start near the
-// left edge and goal near the right edge, both kept free.
-Problem make_problem(int n, int percent) {
-  Problem p{Grid2D<uint8_t>(n, n), {0, n / 8}, {n - 1, n - 1 - n / 8}};
-  uint64_t s = 12345 + static_cast<uint64_t>(n) * 100 + static_cast<uint64_t>(percent);
-  for (size_t i = 0; i < p.grid.size(); ++i)
-    p.grid.at_index(i) = static_cast<int>(splitmix(s) % 100) < percent ? 1 : 0;
-  p.grid[p.start] = 0;
-  p.grid[p.goal] = 0;
-  return p;
-}
+using bench::make_problem;
+using Problem = bench::GridProblem;
 
 void BM_AStar(benchmark::State& state) {
   const Problem p = make_problem(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
