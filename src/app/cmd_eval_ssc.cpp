@@ -95,7 +95,7 @@ void register_eval_ssc(CLI::App& app, int& exit_code) {
   struct Args {
     std::vector<std::string> models;
     std::string data, out = "results/ssc";
-    int batch = 2;
+    int batch = 1;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -103,7 +103,7 @@ void register_eval_ssc(CLI::App& app, int& exit_code) {
   cmd->add_option("--model", args->models, "Model file written by `ranav train` (repeatable)");
   cmd->add_option("--data", args->data, "Held-out dataset folder written by `ranav dataset`")->required();
   cmd->add_option("--out", args->out, "Output folder")->capture_default_str();
-  cmd->add_option("--batch", args->batch, "Frames per forward pass (>= 2)")->check(CLI::Range(2, 1024))->capture_default_str();
+  cmd->add_option("--batch", args->batch, "Frames per forward pass (the closed loop runs one)")->check(CLI::Range(1, 1024))->capture_default_str();
   cmd->callback([args, &exit_code] {
     const ssc::SscDataset data = ssc::SscDataset::open(args->data);
     std::vector<completion::SscModel> models;

@@ -20,15 +20,38 @@ void count_deconv(MacCounter* mac, const torch::Tensor& in, int64_t out_channels
   if (mac) mac->macs += in.numel() * out_channels * kernel_volume;
 }
 
+// Inference without gradients calls oneDNN directly (see conv3 below).
+bool direct_onednn(const torch::Tensor& x) {
+  return !torch::GradMode::is_enabled() && x.scalar_type() == torch::kFloat32 && at::hasMKLDNN();
+}
+
+torch::Tensor conv2(nn::Conv2dImpl& c, const torch::Tensor& x) {
+  const auto& o = c.options;
+  if (!direct_onednn(x)) return c.forward(x);
+  return at::mkldnn_convolution(x.contiguous(), c.weight, o.bias() ? c.bias : torch::Tensor(),
+                                c10::get<torch::ExpandingArray<2>>(o.padding()), *o.stride(), *o.dilation(),
+                                o.groups());
+}
+
 torch::Tensor conv(nn::Conv2d c, const torch::Tensor& x, MacCounter* mac) {
-  torch::Tensor y = c->forward(x);
+  torch::Tensor y = conv2(*c, x);
   const auto& k = c->options.kernel_size();
   count_conv(mac, y, c->options.in_channels(), k->at(0) * k->at(1));
   return y;
 }
 
+// Without gradients the 3-D convolutions go straight to oneDNN: libtorch
+// 1.13's dispatcher sends a batch of one undilated Conv3d to its slow im2col
+// path (about 60x slower here), which a single closed-loop frame would hit.
+// With a batch of two or more the dispatcher picks the same oneDNN kernel,
+// so the results are bit-identical either way (tested).
 torch::Tensor conv3(nn::Conv3d c, const torch::Tensor& x, MacCounter* mac) {
-  torch::Tensor y = c->forward(x);
+  const auto& o = c->options;
+  torch::Tensor y = direct_onednn(x)
+                        ? at::mkldnn_convolution(x.contiguous(), c->weight, o.bias() ? c->bias : torch::Tensor(),
+                                                 c10::get<torch::ExpandingArray<3>>(o.padding()), *o.stride(),
+                                                 *o.dilation(), o.groups())
+                        : c->forward(x);
   const auto& k = c->options.kernel_size();
   count_conv(mac, y, c->options.in_channels(), k->at(0) * k->at(1) * k->at(2));
   return y;
@@ -64,7 +87,7 @@ torch::Tensor encode(nn::Sequential& level, const torch::Tensor& x, MacCounter* 
   torch::Tensor y = x;
   for (auto& m : *level) {
     if (auto* c = m.ptr()->as<nn::Conv2dImpl>()) {
-      torch::Tensor out = c->forward(y);
+      torch::Tensor out = conv2(*c, y);
       const auto& k = c->options.kernel_size();
       count_conv(mac, out, c->options.in_channels(), k->at(0) * k->at(1));
       y = out;
@@ -189,7 +212,7 @@ std::vector<int> LmscnetImpl::scales() const {
   return {1};
 }
 
-LmscnetOutput LmscnetImpl::forward(const torch::Tensor& input, MacCounter* mac) {
+LmscnetOutput LmscnetImpl::forward(const torch::Tensor& input, MacCounter* mac, bool finest_only) {
   const torch::Tensor e1 = encode(enc1_, input, mac);
   const torch::Tensor e2 = encode(enc2_, e1, mac);
   const torch::Tensor e3 = encode(enc3_, e2, mac);
@@ -213,7 +236,7 @@ LmscnetOutput LmscnetImpl::forward(const torch::Tensor& input, MacCounter* mac) 
   // The 2-D channels become the height of a one-channel 3-D grid for each head.
   LmscnetOutput out;
   out.scores.push_back(head_1_1_->forward(d1.unsqueeze(1), mac));
-  if (params_.multi_scale()) {
+  if (params_.multi_scale() && !finest_only) {
     out.scores.push_back(head_1_2_->forward(o2.unsqueeze(1), mac));
     out.scores.push_back(head_1_4_->forward(o4.unsqueeze(1), mac));
     out.scores.push_back(head_1_8_->forward(o8.unsqueeze(1), mac));

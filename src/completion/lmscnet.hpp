@@ -69,7 +69,9 @@ class LmscnetImpl : public torch::nn::Module {
   /// `input_channels` is 1 (occupancy) or 2 (occupancy and free space).
   /// Throws std::invalid_argument for a grid or parameters the network cannot take.
   LmscnetImpl(const LmscnetParams& params, const ssc::GridSpec& grid, int input_channels);
-  LmscnetOutput forward(const torch::Tensor& input, MacCounter* mac = nullptr);
+  /// All the variant's scales, or with `finest_only` the 1:1 scores alone
+  /// (inference reads only those; the coarse heads serve the training loss).
+  LmscnetOutput forward(const torch::Tensor& input, MacCounter* mac = nullptr, bool finest_only = false);
 
   const LmscnetParams& params() const { return params_; }
   const ssc::GridSpec& grid() const { return grid_; }

@@ -39,7 +39,7 @@ struct LmscnetParams {
 /// Training (LMSCNet's recipe: Adam, per-scale weighted cross-entropy,
 /// random X/Y flips; the paper trains 80 epochs with batch 4).
 struct SscTrainingParams {
-  int epochs = 20;                 // passes over the training set
+  int epochs = 6;                  // passes over the training set (the committed model: 2000 frames, about 20 min on one core)
   int batch_size = 4;              // frames per step (>= 2: batch 1 falls off libtorch's fast Conv3d path)
   double learning_rate = 1e-3;     // Adam's initial step size
   double lr_decay = 0.98;          // learning rate multiplied by this after every epoch
@@ -47,7 +47,7 @@ struct SscTrainingParams {
   double adam_beta2 = 0.999;
   bool random_flips = true;        // flip each frame along X and along Y with probability 1/2 each
   double frequency_offset = 0.001; // class weight 1 / ln(n_c + offset), n_c = voxel count of class c
-  int threads = 2;                 // libtorch intra-op threads while training
+  int threads = 1;                 // libtorch intra-op threads while training (1: the weights are a function of data, parameters and seed)
   int max_frames = 0;              // use only the first N frames of the data (0 = all)
   void describe(ParamTable& t);
 };

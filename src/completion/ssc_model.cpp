@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <fstream>
+#include <malloc.h>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
 
@@ -39,11 +41,24 @@ nlohmann::json describe_json(const SscModel& m) {
 
 }  // namespace
 
+void keep_tensor_buffers() {
+  // libtorch frees a convolution's workspace (tens of MB at 64x64x8) after
+  // every call; glibc returns blocks that large to the kernel, so each call
+  // page-faulted its buffers in anew: a third of inference time was page
+  // faults (perf). Blocks up to 256 MiB now stay in the heap.
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mallopt(M_MMAP_THRESHOLD, 256 << 20);
+    mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  });
+}
+
 void set_torch_threads(int threads) {
   torch::set_num_threads(std::max(1, threads));
 }
 
 SscModel SscModel::create(const LmscnetParams& params, const ssc::GridSpec& grid, int input_channels, uint64_t seed) {
+  keep_tensor_buffers();
   SscModel m;
   m.impl_ = std::make_shared<Impl>();
   torch::manual_seed(seed);
@@ -70,6 +85,7 @@ void SscModel::save(const std::string& path) const {
 }
 
 SscModel SscModel::load(const std::string& path) {
+  keep_tensor_buffers();
   if (!std::ifstream(path, std::ios::binary)) throw InputError(path + ": cannot open the model file");
   torch::serialize::InputArchive archive;
   try {
@@ -129,21 +145,20 @@ int64_t SscModel::macs_per_frame() const {
 
 std::vector<std::vector<uint8_t>> SscModel::complete(const std::vector<const ssc::SscFrame*>& frames, int batch) const {
   torch::NoGradGuard no_grad;
-  const int b = std::max(2, batch);
+  const int b = std::max(1, batch);
   std::vector<std::vector<uint8_t>> out;
   out.reserve(frames.size());
   for (size_t start = 0; start < frames.size(); start += static_cast<size_t>(b)) {
     std::vector<const ssc::SscFrame*> chunk(frames.begin() + static_cast<std::ptrdiff_t>(start),
                                             frames.begin() + static_cast<std::ptrdiff_t>(std::min(frames.size(), start + b)));
     const size_t real = chunk.size();
-    if (chunk.size() == 1) chunk.push_back(chunk.front());
     torch::Tensor input;
     try {
       input = frames_to_input(chunk, grid(), input_channels());
     } catch (const std::invalid_argument& e) {
       throw InputError(std::string("SSC model (") + method() + "): " + e.what());
     }
-    const torch::Tensor labels = impl_->net->forward(input).scores.front().argmax(1).to(torch::kUInt8).contiguous();
+    const torch::Tensor labels = impl_->net->forward(input, nullptr, true).scores.front().argmax(1).to(torch::kUInt8).contiguous();
     const size_t v = grid().voxel_count();
     const uint8_t* p = labels.data_ptr<uint8_t>();
     for (size_t i = 0; i < real; ++i) out.emplace_back(p + i * v, p + (i + 1) * v);

@@ -48,10 +48,11 @@ class SscModel {
 
   /// The completed semantic grid (argmax of the 1:1 head, an ssc::SscClass per
   /// voxel, layout of `grid()`) of each frame. Frames are run in batches of
-  /// `batch` (>= 2; an odd last frame is padded by repeating it, because a
-  /// batch of 1 falls off libtorch's fast 3-D convolution path). Throws
+  /// `batch` (any size: the 3-D convolutions call oneDNN directly, so a
+  /// single frame is as fast per frame as a batch, and a frame's result does
+  /// not depend on the batch it ran in). Throws
   /// InputError when a frame does not fit the model's grid or input channels.
-  std::vector<std::vector<uint8_t>> complete(const std::vector<const ssc::SscFrame*>& frames, int batch = 2) const;
+  std::vector<std::vector<uint8_t>> complete(const std::vector<const ssc::SscFrame*>& frames, int batch = 1) const;
 
   /// The network behind the model (libtorch's types, for the trainer).
   struct Impl;

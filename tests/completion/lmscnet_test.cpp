@@ -180,3 +180,23 @@ TEST_CASE("a frame of another grid is an input error at inference", "[completion
   const ssc::SscFrame f = synthetic_frame(other, 1, false);
   CHECK_THROWS_AS(m.complete({&f}), InputError);
 }
+
+TEST_CASE("a frame's scores do not depend on the batch it runs in (one frame takes the fast path too)",
+          "[completion]") {
+  set_torch_threads(1);
+  const ssc::GridSpec g;  // the default 64 x 64 x 8 grid, where libtorch's batch-1 Conv3d path differs
+  std::vector<ssc::SscFrame> frames;
+  for (uint64_t i = 0; i < 3; ++i) frames.push_back(synthetic_frame(g, 20 + i, true));
+  const SscModel m = SscModel::create(variant("lmscnet"), g, 2, 5);
+  torch::NoGradGuard no_grad;
+  const torch::Tensor batch = frames_to_input({&frames[0], &frames[1], &frames[2]}, g, 2);
+  const torch::Tensor together = m.impl().net->forward(batch, nullptr, true).scores.front();
+  for (int64_t i = 0; i < 3; ++i) {
+    const torch::Tensor alone = m.impl().net->forward(batch.narrow(0, i, 1).contiguous(), nullptr, true).scores.front();
+    INFO((alone - together.narrow(0, i, 1)).abs().max().item<float>());
+    CHECK(torch::equal(alone, together.narrow(0, i, 1)));
+  }
+  // The finest-only pass gives the full pass's 1:1 scores.
+  CHECK(torch::equal(m.impl().net->forward(batch).scores.front(), together));
+  CHECK(m.complete({&frames[0], &frames[1], &frames[2]}, 1) == m.complete({&frames[0], &frames[1], &frames[2]}, 3));
+}
