@@ -138,7 +138,7 @@ if(RANAV_BUILD_TESTS)
   ranav_tests(ego         tests/baselines/ego DEPS ranav_ego ranav_sim)
   ranav_tests(sim         tests/sim         DEPS ranav_sim)
   ranav_tests(render      tests/render      DEPS ranav_render)
-  ranav_tests(completion  tests/completion  DEPS ranav_completion torch)
+  ranav_tests(completion  tests/completion  DEPS ranav_completion ranav_sim torch)
   ranav_tests(app         tests/app         DEPS ranav_app)
   # The CI regression: the committed success counts of a reduced batch must
   # not change; `build/ranav regress --bless` re-blesses them.

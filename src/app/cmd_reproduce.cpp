@@ -3,6 +3,7 @@
 // results/paper/):
 //   pathsearch/       the path-search experiment (Sec. V-A)
 //   closed_loop/      scenes 1 and 2, ego, ranav-rastar, ranav, astar, dstar
+//   learned_perception/ the semantic planners again on LMSCNet's semantics
 //   label_noise_NN/   the semantic planners again with NN % of hit labels confused
 //   figures/          charts and the ranav-vs-ego figures of both scenes
 //   REPORT.md         the paper's numbers beside ours, with paragraphs
@@ -22,6 +23,7 @@
 #include "app/pathbench_output.hpp"
 #include "app/trial_args.hpp"
 #include "metrics/results_io.hpp"
+#include "perception/scene_completer.hpp"
 #include "render/charts.hpp"
 #include "render/paper_figures.hpp"
 #include "render/path_figures.hpp"
@@ -33,6 +35,7 @@ namespace {
 struct ReproduceArgs {
   std::string out = "results/paper";
   std::string scenarios_dir = "scenarios";
+  std::string ssc_model = "results/models/lmscnet.pt";
   int trials = 40;
   int maps = 1000;
   int jobs = std::max(1u, std::thread::hardware_concurrency());
@@ -54,7 +57,7 @@ std::vector<std::string> label_noise_sets(double p) {
   std::snprintf(value, sizeof value, "%.2f", p);
   for (const auto& planner : kSemanticPlanners) {
     const std::string k = "planner." + planner + ".";
-    sets.push_back(k + "label_noise=true");
+    sets.push_back(k + "perception_mode=noisy");
     for (const char* c : {"building", "wall", "tree", "vehicle", "person", "unknown"})
       sets.push_back(k + "label_noise_p_" + c + "=" + value);
   }
@@ -115,10 +118,13 @@ int reproduce(const ReproduceArgs& args) {
   // The output folder is left out: the files do not depend on where they are written.
   rep.command = "ranav reproduce --trials " + std::to_string(args.trials) + " --maps " + std::to_string(args.maps) +
                 " --seed " + std::to_string(args.seed);
+  if (args.ssc_model != ReproduceArgs().ssc_model) rep.command += " --ssc-model " + args.ssc_model;
   rep.seed = args.seed;
   rep.trials = args.trials;
   rep.maps = args.maps;
   rep.jobs = args.jobs;
+  // A missing or broken model is bad input: say so before the long runs.
+  load_scene_completer(args.ssc_model);
   ensure_directory(args.out);
   ensure_directory(args.out + "/figures");
 
@@ -136,6 +142,16 @@ int reproduce(const ReproduceArgs& args) {
   const nlohmann::json describe{{"command", "reproduce"}};
   rep.closed_loop = run_report_batch(scenes, kClosedLoopPlanners, {}, args, "closed_loop", describe);
   rep.stages.push_back({"closed loop", stage.lap()});
+
+  std::cerr << "reproduce: closed loop with learned perception (" << args.ssc_model << ")\n";
+  std::vector<std::string> learned_sets;
+  for (const auto& planner : kSemanticPlanners) {
+    learned_sets.push_back("planner." + planner + ".perception_mode=lmscnet");
+    learned_sets.push_back("planner." + planner + ".lmscnet_model=" + args.ssc_model);
+  }
+  rep.learned = run_report_batch(scenes, kSemanticPlanners, learned_sets, args, "learned_perception", describe);
+  rep.learned_model = args.ssc_model;
+  rep.stages.push_back({"learned perception", stage.lap()});
 
   for (double p : kConfusions) {
     char sub[32];
@@ -201,6 +217,9 @@ void register_reproduce(CLI::App& app, int& exit_code) {
   cmd->add_option("--seed", args->seed, "Master seed")->capture_default_str();
   cmd->add_option("--scenarios-dir", args->scenarios_dir,
                   "Folder holding scene1_urban.json and scene2_outdoor.json")
+      ->capture_default_str();
+  cmd->add_option("--ssc-model", args->ssc_model,
+                  "Scene completion model of the learned-perception table (a `ranav train` file)")
       ->capture_default_str();
   cmd->add_flag("--resume", args->resume, "Keep finished closed-loop trials found in the folders");
   cmd->callback([args, &exit_code] { exit_code = reproduce(*args); });

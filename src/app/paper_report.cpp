@@ -206,27 +206,65 @@ void closed_loop_paragraph(std::ostringstream& md, const ReportBatch& b, const s
   md << "\n\n";
 }
 
+// Sample-weighted type accuracy of `planner`'s perception on `scene` (the
+// records' `perception` objects); NaN without samples.
+double type_accuracy(const ReportBatch& b, const std::string& scene, const std::string& planner) {
+  double hit = 0.0, n = 0.0;
+  for (const auto& r : b.records) {
+    if (r.scenario != scene || r.planner != planner) continue;
+    const auto it = r.extra.find("perception");
+    if (it == r.extra.end() || !it->is_object()) continue;
+    const double k = it->value("type_samples", 0.0);
+    hit += k * it->value("type_accuracy", 0.0);
+    n += k;
+  }
+  return n > 0.0 ? hit / n : std::nan("");
+}
+
 void noise_section(std::ostringstream& md, const ReproduceReport& rep) {
-  if (rep.noise.empty()) return;
-  md << "## Robustness to misclassified semantics (label noise)\n\n";
-  md << "The paper assumes correct semantic classes. Here every LiDAR hit's label is confused with the given "
-        "probability (every class; a confused label becomes a uniformly drawn other class), for the two planners "
-        "that use semantics; EGO-Planner, A* and D* Lite do not read labels and keep their clean rates. Same "
-        "trials and seeds as the clean table. Folders: ";
-  for (size_t i = 0; i < rep.noise.size(); ++i) md << (i ? ", " : "") << "`" << rep.noise[i].batch.dir << "/`";
-  md << ".\n\n| Scene | Method | clean |";
-  for (const auto& n : rep.noise) md << " " << pct(n.confusion) << " % confusion |";
-  md << "\n|---|---|---|";
-  for (size_t i = 0; i < rep.noise.size(); ++i) md << "---|";
+  const bool learned = !rep.learned.dir.empty();
+  if (rep.noise.empty() && !learned) return;
+  // One column per perception: the simulator's labels, LMSCNet's, confused labels.
+  struct Column {
+    std::string title;
+    const ReportBatch* batch;
+  };
+  std::vector<Column> cols{{"clean labels", &rep.closed_loop}};
+  if (learned) cols.push_back({"LMSCNet", &rep.learned});
+  for (const auto& n : rep.noise) cols.push_back({pct(n.confusion) + " % confusion", &n.batch});
+
+  md << "## Robustness to imperfect semantics (learned perception, label noise)\n\n";
+  md << "The paper's simulation used the simulator's semantic classes. Here the two planners that read semantics "
+        "fly the same trials (same seeds) with imperfect ones; EGO-Planner, A* and D* Lite do not read labels "
+        "and keep their clean rates.";
+  if (learned)
+    md << " **LMSCNet** (`" << rep.learned.dir << "/`): every LiDAR hit's class comes from the semantic grid "
+       << "the network (`" << rep.learned_model << "`) completes from a simulated 3-D LiDAR scan at the robot's "
+       << "altitude, once per second (`perception_mode=lmscnet`); nothing reads the simulator's labels.";
+  if (!rep.noise.empty()) {
+    md << " **Confusion**: every hit's label is confused with the given probability (every class; a confused "
+          "label becomes a uniformly drawn other class), folders ";
+    for (size_t i = 0; i < rep.noise.size(); ++i) md << (i ? ", " : "") << "`" << rep.noise[i].batch.dir << "/`";
+    md << ".";
+  }
+  md << " The type accuracy is the share of matched object-frames whose perceived obstacle type (I, II, III) is "
+        "the true one.\n\n| Scene | Method |";
+  for (const auto& c : cols) md << " " << c.title << " |";
+  md << "\n|---|---|";
+  for (size_t i = 0; i < cols.size(); ++i) md << "---|";
   md << "\n";
   for (const auto& scene : paper_scenes()) {
     for (const std::string planner : {"ranav-rastar", "ranav"}) {
-      const SummaryRow* clean = find_row(rep.closed_loop.rows, scene, planner);
-      if (!clean) continue;
-      md << "| " << scene << " | " << method_name(planner) << " | " << ci_text(*clean) << " |";
-      for (const auto& n : rep.noise) {
-        const SummaryRow* r = find_row(n.batch.rows, scene, planner);
+      if (!find_row(rep.closed_loop.rows, scene, planner)) continue;
+      md << "| " << scene << " | " << method_name(planner) << " |";
+      for (const auto& c : cols) {
+        const SummaryRow* r = find_row(c.batch->rows, scene, planner);
         md << " " << (r ? ci_text(*r) : "-") << " |";
+      }
+      md << "\n| | type accuracy |";
+      for (const auto& c : cols) {
+        const double a = type_accuracy(*c.batch, scene, planner);
+        md << " " << (std::isnan(a) ? "-" : fmt("%.3f", a)) << " |";
       }
       md << "\n";
     }
@@ -237,12 +275,13 @@ void noise_section(std::ostringstream& md, const ReproduceReport& rep) {
     const SummaryRow* clean = find_row(rep.closed_loop.rows, scene, "ranav");
     if (!ego || !clean) continue;
     const double gain = clean->success_rate - ego->success_rate;
-    md << "**" << scene_title(scene) << ".** Clean, full RA-Nav is " << pct(gain) << " points above EGO-Planner";
-    for (const auto& n : rep.noise) {
-      const SummaryRow* r = find_row(n.batch.rows, scene, "ranav");
+    md << "**" << scene_title(scene) << ".** With clean labels, full RA-Nav is " << pct(gain)
+       << " points above EGO-Planner";
+    for (size_t i = 1; i < cols.size(); ++i) {
+      const SummaryRow* r = find_row(cols[i].batch->rows, scene, "ranav");
       if (!r) continue;
       const double g = r->success_rate - ego->success_rate;
-      md << "; at " << pct(n.confusion) << " % confusion " << pct(g) << " points";
+      md << "; with " << cols[i].title << " " << pct(g) << " points";
       if (gain > 0.0) md << " (" << fmt("%.0f", 100.0 * g / gain) << " % of the advantage kept)";
     }
     md << ".\n\n";
@@ -294,10 +333,11 @@ void timings_section(std::ostringstream& md, const ReproduceReport& rep) {
   md << "\n**Simulation speed**: simulated seconds per CPU second of the whole trial (world, sensing, "
         "perception, planning, control), per planner over both scenes:\n\n| Method | trials | simulated s | CPU s "
         "| simulated s / CPU s |\n|---|---:|---:|---:|---:|\n";
-  for (const auto& planner : closed_loop_planners()) {
+  const auto speed_row = [&md](const std::vector<TrialRecord>& records, const std::string& planner,
+                               const std::string& label) {
     double sim = 0.0, cpu = 0.0;
     int n = 0;
-    for (const auto& r : rep.closed_loop.records) {
+    for (const auto& r : records) {
       if (r.planner != planner) continue;
       auto it = r.extra.find("trial_cpu_ms");
       if (it == r.extra.end() || !it->is_number()) continue;
@@ -305,10 +345,13 @@ void timings_section(std::ostringstream& md, const ReproduceReport& rep) {
       cpu += it->get<double>() / 1e3;
       ++n;
     }
-    if (n == 0) continue;
-    md << "| `" << planner << "` | " << n << " | " << fmt("%.1f", sim) << " | " << fmt("%.2f", cpu) << " | "
+    if (n == 0) return;
+    md << "| " << label << " | " << n << " | " << fmt("%.1f", sim) << " | " << fmt("%.2f", cpu) << " | "
        << (cpu > 0.0 ? fmt("%.1f", sim / cpu) : "-") << " |\n";
-  }
+  };
+  for (const auto& planner : closed_loop_planners()) speed_row(rep.closed_loop.records, planner, "`" + planner + "`");
+  for (const std::string planner : {"ranav-rastar", "ranav"})
+    speed_row(rep.learned.records, planner, "`" + planner + "`, LMSCNet perception (3-D LiDAR and network included)");
   md << "\n**The command**: ";
   for (size_t i = 0; i < rep.stages.size(); ++i)
     md << (i ? ", " : "") << rep.stages[i].name << " " << fmt("%.1f", rep.stages[i].wall_s) << " s";

@@ -47,6 +47,10 @@ struct ReproduceReport {
   const PathBenchOutput* pathsearch = nullptr;
   ReportBatch closed_loop;
   std::vector<ReportNoiseLevel> noise;
+  /// The semantic planners with learned perception (perception_mode=lmscnet);
+  /// empty dir when not run.
+  ReportBatch learned;
+  std::string learned_model;  // the model file, as given to the command
   std::vector<ReportFigure> figures;
   // Timings: differ from run to run and go to the last section only.
   int jobs = 1;

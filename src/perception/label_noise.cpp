@@ -3,7 +3,6 @@
 namespace ranav {
 
 void LabelNoiseParams::describe(ParamTable& t) {
-  t.add("label_noise", enabled, "confuse hit labels (robustness to misclassification)");
   t.add("label_noise_p_building", p_building, "probability that a building hit is mislabelled", 0, 1);
   t.add("label_noise_p_wall", p_wall, "probability that a wall hit is mislabelled", 0, 1);
   t.add("label_noise_p_tree", p_tree, "probability that a tree hit is mislabelled", 0, 1);
@@ -26,7 +25,6 @@ double LabelNoiseParams::probability(SemanticClass c) const {
 }
 
 void apply_label_noise(Scan& scan, const LabelNoiseParams& p, RandomStream& rng) {
-  if (!p.enabled) return;
   constexpr int kClassCount = 6;
   for (ScanRay& r : scan.rays) {
     if (!r.hit) continue;

@@ -2,7 +2,7 @@
 // per-class probability, by another class, so that robustness to
 // misclassification can be measured. Hits are confused independently (a
 // pessimistic model for the majority vote, which then absorbs isolated
-// flips). Off by default.
+// flips). Used by perception_mode=noisy (scan_tracker.hpp).
 #pragma once
 #include <string>
 
@@ -13,7 +13,6 @@
 namespace ranav {
 
 struct LabelNoiseParams {
-  bool enabled = false;
   double p_building = 0.1;  // probability that a building hit is mislabelled
   double p_wall = 0.1;
   double p_tree = 0.1;
@@ -27,7 +26,7 @@ struct LabelNoiseParams {
 };
 
 /// Relabels the hits of `scan` in place, drawing from `rng` (one draw per hit,
-/// one more per confused hit). Does nothing when disabled.
+/// one more per confused hit).
 void apply_label_noise(Scan& scan, const LabelNoiseParams& p, RandomStream& rng);
 
 }  // namespace ranav

@@ -4,9 +4,15 @@
 #include <limits>
 #include <tuple>
 
+#include "common/error.hpp"
+
 namespace ranav {
 
 void ScanTrackerParams::describe(ParamTable& t) {
+  t.add("perception_mode", perception_mode,
+        "where hit labels come from: the simulator's, confused by label_noise_p_*, or LMSCNet's completed grid",
+        {"oracle", "noisy", "lmscnet"});
+  completion.describe(t);
   clustering.describe(t);
   kalman.describe(t);
   types.describe(t);
@@ -21,8 +27,15 @@ void ScanTrackerParams::describe(ParamTable& t) {
   t.add("track_extent_smoothing", extent_smoothing, "weight of a new cluster's extent in a moving track's extent (radius, box)", 0, 1);
 }
 
-ScanTracker::ScanTracker(const ScanTrackerParams& params, RandomStream label_noise_stream)
-    : params_(params), noise_rng_(label_noise_stream) {}
+ScanTracker::ScanTracker(const ScanTrackerParams& params, RandomStream label_noise_stream,
+                         std::shared_ptr<const SceneCompleter> completer)
+    : params_(params), noise_rng_(label_noise_stream) {
+  const std::string& m = params_.perception_mode;
+  if (m == "lmscnet")
+    completed_.emplace(completer ? completer : load_scene_completer(params_.completion.model), params_.completion);
+  else if (m != "oracle" && m != "noisy")
+    throw InputError("perception_mode '" + m + "': expected oracle, noisy or lmscnet");
+}
 
 Vec2 ScanTracker::track_position(const Track& tr) const {
   return tr.static_kind ? tr.position : tr.kf.position();
@@ -115,11 +128,16 @@ void ScanTracker::absorb(Track& tr, const ScanCluster& c, const Scan& scan, bool
 
 void ScanTracker::update(const Scan& input) {
   const Scan* scan = &input;
-  Scan noisy;
-  if (params_.label_noise.enabled) {
-    noisy = input;
-    apply_label_noise(noisy, params_.label_noise, noise_rng_);
-    scan = &noisy;
+  Scan labelled;
+  if (params_.perception_mode == "noisy") {
+    labelled = input;
+    apply_label_noise(labelled, params_.label_noise, noise_rng_);
+    scan = &labelled;
+  } else if (completed_) {
+    if (input.cloud) completed_->update(*input.cloud);
+    labelled = input;
+    completed_->relabel(labelled);
+    scan = &labelled;
   }
   const double t = scan->t;
   clusters_ = cluster_scan(*scan, params_.clustering);

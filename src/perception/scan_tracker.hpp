@@ -12,10 +12,14 @@
 // pedestrian passing a wall never takes over the wall's track.
 #pragma once
 #include <array>
+#include <memory>
+#include <string>
+#include <optional>
 #include <vector>
 
 #include "common/params.hpp"
 #include "common/rng.hpp"
+#include "perception/completed_grid_labels.hpp"
 #include "perception/constant_velocity_kalman.hpp"
 #include "perception/label_noise.hpp"
 #include "perception/obstacle_type_classifier.hpp"
@@ -26,6 +30,13 @@
 namespace ranav {
 
 struct ScanTrackerParams {
+  /// Where the hits' semantic labels come from:
+  ///   oracle   the simulator's labels (the paper's simulation)
+  ///   noisy    the simulator's labels confused per class (label_noise_p_*)
+  ///   lmscnet  the semantic grid LMSCNet completes from a 3-D scan (the
+  ///            paper's real-world system); see completed_grid_labels.hpp
+  std::string perception_mode = "oracle";
+  CompletedGridLabelParams completion;
   ClusteringParams clustering;
   KalmanParams kalman;
   ObstacleTypeParams types;
@@ -47,9 +58,13 @@ struct ScanTrackerParams {
 
 class ScanTracker : public Perception {
  public:
-  /// `label_noise_stream` is used only when params.label_noise.enabled.
+  /// `label_noise_stream` is used only by perception_mode=noisy; the
+  /// completer (loaded from params.completion.model when null) only by
+  /// perception_mode=lmscnet. Throws InputError for an unknown mode or a
+  /// model that cannot be read.
   explicit ScanTracker(const ScanTrackerParams& params = ScanTrackerParams(),
-                       RandomStream label_noise_stream = RandomStream(0));
+                       RandomStream label_noise_stream = RandomStream(0),
+                       std::shared_ptr<const SceneCompleter> completer = nullptr);
 
   void update(const Scan& scan) override;
   const std::vector<PerceivedObject>& objects() const override { return objects_; }
@@ -59,6 +74,10 @@ class ScanTracker : public Perception {
   /// The clusters of the latest scan (for traces and tests).
   const std::vector<ScanCluster>& clusters() const { return clusters_; }
   const ScanTrackerParams& params() const { return params_; }
+  /// 3-D scans wanted per second of simulated time (perception_mode=lmscnet), else 0.
+  double cloud_period_s() const { return completed_ ? params_.completion.period_s : 0.0; }
+  /// The learned labels (perception_mode=lmscnet), else null.
+  const CompletedGridLabels* completed_grid() const { return completed_ ? &*completed_ : nullptr; }
 
  private:
   struct Track {
@@ -88,6 +107,7 @@ class ScanTracker : public Perception {
 
   ScanTrackerParams params_;
   RandomStream noise_rng_;
+  std::optional<CompletedGridLabels> completed_;
   const LocalOccupancyMap* seen_map_ = nullptr;
   std::vector<Track> tracks_;  // in id order
   int next_id_ = 0;

@@ -50,13 +50,17 @@ LocalPlanner::LocalPlanner(LocalPlannerParams params, LocalPlannerVariant varian
     front_end_ = std::make_unique<EgoFrontEnd>(params_.front_end);
   params_.rebound.use_risk = variant_.risk_term;
   back_end_ = std::make_unique<ReboundOptimizer>(params_.rebound, params_.anchors);
+  // A model that cannot be read is bad input, found when the planner is made
+  // (before any trial runs), not in the middle of a trial.
+  if (variant_.semantic && params_.world.tracker.perception_mode == "lmscnet")
+    load_scene_completer(params_.world.tracker.completion.model);
 }
 
 void LocalPlanner::reset(const RobotState& start, const Vec2& goal, const RobotLimits& limits) {
   limits_ = limits;
   start_ = start.p;
   goal_ = goal;
-  world_ = std::make_unique<WorldModel>(params_.world, variant_.semantic, limits.radius);
+  world_ = std::make_unique<WorldModel>(params_.world, variant_.semantic, limits.radius, rng_.child("label_noise"));
   state_ = FsmState::WaitTarget;  // INIT ends once the trial has given the goal
   traj_.reset();
   last_scan_t_ = -1.0;

@@ -82,6 +82,9 @@ class Planner {
   /// The planner's perception, if it keeps one, so that the trial loop can
   /// measure it against the truth (never the other way round).
   virtual const Perception* perception() const { return nullptr; }
+  /// The period (s) at which the planner's perception wants a 3-D scan with
+  /// its 2-D scan (Scan::cloud), asked after reset(); 0 (the default): never.
+  virtual double cloud_period_s() const { return 0.0; }
 };
 
 /// Creates planners by name with their parameters.

@@ -40,14 +40,14 @@ void WorldModelParams::describe_semantic(ParamTable& t) {
         0, 100);
 }
 
-WorldModel::WorldModel(const WorldModelParams& params, bool semantic, double robot_radius)
+WorldModel::WorldModel(const WorldModelParams& params, bool semantic, double robot_radius, RandomStream label_noise)
     : params_(params), map_([&] {
         OccupancyParams m = params.map;
         m.inflation_m = robot_radius + params.obstacle_inflation;
         return m;
       }()) {
   if (semantic) {
-    tracker_ = std::make_unique<ScanTracker>(params_.tracker);
+    tracker_ = std::make_unique<ScanTracker>(params_.tracker, label_noise);
     tracker_->set_seen_map(&map_);
   }
 }

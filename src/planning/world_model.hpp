@@ -44,8 +44,10 @@ struct RiskSnapshot {
 /// The planner's world, updated from each scan.
 class WorldModel {
  public:
-  /// `semantic` turns the tracker and the risk snapshot on.
-  WorldModel(const WorldModelParams& params, bool semantic, double robot_radius);
+  /// `semantic` turns the tracker and the risk snapshot on; the tracker's
+  /// label noise (perception_mode=noisy) draws from `label_noise`.
+  WorldModel(const WorldModelParams& params, bool semantic, double robot_radius,
+             RandomStream label_noise = RandomStream(0));
 
   /// Integrates one scan.
   void update(const Scan& scan);
@@ -55,6 +57,8 @@ class WorldModel {
   bool semantic() const { return tracker_ != nullptr; }
   /// The tracker behind the perceived objects (null without the semantic part).
   const Perception* perception() const { return tracker_.get(); }
+  /// 3-D scans wanted per simulated second (learned perception), else 0.
+  double cloud_period_s() const { return tracker_ ? tracker_->cloud_period_s() : 0.0; }
   /// Perceived objects (empty without the semantic part).
   const std::vector<PerceivedObject>& objects() const;
   /// Rasterises the risk over the box around `a` and `b` (plus the margin).

@@ -1,10 +1,12 @@
 // One LiDAR scan as a planner receives it: ranges with the hit object's id and
 // semantic class (ground-truth labels, as in the paper's simulation).
 #pragma once
+#include <memory>
 #include <vector>
 
 #include "common/geometry.hpp"
 #include "scenario/scenario.hpp"
+#include "sensing/lidar3d.hpp"
 
 namespace ranav {
 
@@ -24,6 +26,9 @@ struct Scan {
   Vec2 origin = Vec2::Zero();
   double range_max = 0.0;
   std::vector<ScanRay> rays;
+  /// A 3-D scan taken at the same time, for a planner that asked for one
+  /// (Planner::cloud_period_s); null otherwise.
+  std::shared_ptr<const Scan3D> cloud;
 };
 
 }  // namespace ranav

@@ -60,6 +60,7 @@ class FaultyPlanner : public Planner {
   double rate_hz() const override { return inner_->rate_hz(); }
   const Perception* perception() const override { return inner_->perception(); }
   void integrate(const Scan& scan) override { inner_->integrate(scan); }
+  double cloud_period_s() const override { return inner_->cloud_period_s(); }
 
   PlanResult plan(const PlannerInput& in) override {
     if (mode_ == "throw") throw std::runtime_error("fault injection: the planner throws");

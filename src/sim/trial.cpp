@@ -15,6 +15,7 @@
 #include "perception/perception_measure.hpp"
 #include "scenario/randomize.hpp"
 #include "sensing/lidar2d.hpp"
+#include "sensing/lidar3d.hpp"
 #include "sim/planner_registry.hpp"
 #include "sim/thread_cpu_clock.hpp"
 #include "sim/trajectory_hash.hpp"
@@ -68,6 +69,7 @@ class TrialRun {
         world_(drawn, opt.loop.world),
         lidar_(drawn.sensor, RandomStream(opt.master_seed, drawn.name, static_cast<uint64_t>(trial), "sensor")),
         planner_(std::move(planner)),
+        trial_(trial),
         controller_(opt.loop.controller),
         observer_(observer),
         rec_(rec) {
@@ -96,6 +98,7 @@ class TrialRun {
   World world_;
   Lidar2D lidar_;
   std::unique_ptr<Planner> planner_;
+  int trial_;
   TrackingController controller_;
   TrialObserver* observer_;
   TrialRecord& rec_;
@@ -218,6 +221,17 @@ void TrialRun::fly() {
 
   RobotState st = state();
   planner_->reset(st, s_.robot.goal, limits_);
+  // A 3-D scan at the robot's altitude with the 2-D scan, at the period the
+  // planner's perception asks for (learned semantics; the planners fly on
+  // the 2-D scan either way).
+  const double cloud_period = planner_->cloud_period_s();
+  std::optional<Schedule> clouds;
+  std::optional<Lidar3D> lidar3d;
+  if (cloud_period > 0.0 && std::isfinite(cloud_period)) {
+    clouds.emplace(1.0 / cloud_period, dt);
+    lidar3d.emplace(Lidar3DSpec(), TreeShape(),
+                    RandomStream(opt_.master_seed, s_.name, static_cast<uint64_t>(trial_), "lidar3d"));
+  }
   hash_.add(st.p, st.v);
   min_clearance_ = world_.clearance();
   for (;;) {
@@ -251,7 +265,11 @@ void TrialRun::fly() {
       return;
     }
     const bool scanned = scans.due(st.t);
-    if (scanned) scan_ = lidar_.scan(world_, st.t);
+    if (scanned) {
+      scan_ = lidar_.scan(world_, st.t);
+      if (clouds && clouds->due(st.t))
+        scan_->cloud = std::make_shared<const Scan3D>(lidar3d->scan(world_, Vec3(st.p.x(), st.p.y(), s_.robot.altitude)));
+    }
     if (plans.due(st.t)) plan(st);
     if (scanned && observer_) observer_->on_scan(world_, st, *scan_, planner_->perception());
     if (ended_) return;

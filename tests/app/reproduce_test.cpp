@@ -29,21 +29,32 @@ TEST_CASE("reproduce writes every experiment and a report that --jobs does not c
 
   for (const char* f : {"REPORT.md", "pathsearch/pathsearch.md", "pathsearch/paths_static.png",
                         "closed_loop/trials.jsonl", "closed_loop/summary.csv", "label_noise_10/trials.jsonl",
-                        "label_noise_30/trials.jsonl", "figures/success_rates.png",
+                        "label_noise_30/trials.jsonl", "learned_perception/trials.jsonl", "figures/success_rates.png",
                         "figures/scene1_urban_ranav_vs_ego_top.png", "figures/scene2_outdoor_ranav_vs_ego_3d.png"})
     CHECK(fs::exists(a / f));
   // 2 scenes x 5 planners x 2 trials; the label-noise runs have the 2 semantic planners.
   CHECK(read_trials_jsonl((a / "closed_loop/trials.jsonl").string(), false).size() == 20);
   CHECK(read_trials_jsonl((a / "label_noise_30/trials.jsonl").string(), false).size() == 8);
+  CHECK(read_trials_jsonl((a / "learned_perception/trials.jsonl").string(), false).size() == 8);
 
   const std::string report = read_text(a / "REPORT.md");
-  for (const char* must : {"## Path search", "## Closed loop", "## Robustness to misclassified semantics",
+  for (const char* must : {"## Path search", "## Closed loop", "## Robustness to imperfect semantics", "LMSCNet",
                            "Ours: success [Wilson 95 %]", "EGO-Planner", "| scene1_urban |", "| scene2_outdoor |"})
     CHECK(report.find(must) != std::string::npos);
   CHECK(reproducible_part(report) == reproducible_part(read_text(b / "REPORT.md")));
   CHECK(records_without_timings(a / "closed_loop/trials.jsonl") ==
         records_without_timings(b / "closed_loop/trials.jsonl"));
+  CHECK(records_without_timings(a / "learned_perception/trials.jsonl") ==
+        records_without_timings(b / "learned_perception/trials.jsonl"));
   CHECK(read_text(a / "pathsearch/pathsearch.md") == read_text(b / "pathsearch/pathsearch.md"));
+}
+
+TEST_CASE("reproduce names a missing scene completion model and exits with 2 before running anything") {
+  const fs::path d = scratch_dir("reproduce_bad_model");
+  const CliResult r = run_ranav("reproduce --trials 1 --maps 2 --ssc-model /nonexistent/m.pt --out " + d.string());
+  CHECK(r.code == 2);
+  CHECK(r.output.find("/nonexistent/m.pt") != std::string::npos);
+  CHECK(!fs::exists(d / "REPORT.md"));
 }
 
 TEST_CASE("reproduce names a missing scenario folder and exits with 2") {

@@ -92,7 +92,6 @@ TEST_CASE("objects apart, a person against a wall and one across the scan seam",
 TEST_CASE("label noise flips hits but the majority keeps the class", "[perception][clustering]") {
   const std::vector<SynthObject> world{person(0, Vec2(0.0, 3.0))};
   LabelNoiseParams noise;
-  noise.enabled = true;
   noise.p_person = 0.2;
   RandomStream rng(3, "labels", 0, "noise");
   int flipped = 0, hits = 0, kept = 0;
@@ -108,10 +107,12 @@ TEST_CASE("label noise flips hits but the majority keeps the class", "[perceptio
   }
   CHECK(static_cast<double>(flipped) / hits == Approx(0.2).margin(0.05));
   CHECK(kept == 20);
-  SECTION("off by default, and the same stream gives the same labels") {
+  SECTION("a class of probability 0 keeps its labels, and the same stream gives the same labels") {
     Scan a = make_scan(world, Vec2::Zero(), 0.0, sensor());
     Scan b = a;
-    apply_label_noise(a, LabelNoiseParams(), rng);
+    LabelNoiseParams none;
+    none.p_person = 0.0;
+    apply_label_noise(a, none, rng);
     for (size_t i = 0; i < a.rays.size(); ++i) CHECK(a.rays[i].cls == b.rays[i].cls);
     RandomStream r1(5, "s", 1, "labels"), r2(5, "s", 1, "labels");
     apply_label_noise(a, noise, r1);
