@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "common/params.hpp"
+#include "perception/scan_clustering.hpp"
 #include "perception/scene_completer.hpp"
 #include "sensing/lidar3d.hpp"
 #include "sensing/scan.hpp"
@@ -27,6 +28,8 @@ struct CompletedGridLabelParams {
   double period_s = 1.0;        // a 3-D scan is completed every period (s); the 2-D scans in between reuse it
   int search_voxels = 1;        // a hit whose own column holds no obstacle takes the majority of this many voxels around
   double max_age_s = 3.0;       // an older grid labels nothing (s)
+  bool extent_from_grid = true; // a cluster's extent also covers the completed columns of its class joined to its hits
+  double extent_max_m = 3.0;    // ... within this distance of the cluster's centre (m)
   void describe(ParamTable& t);
 };
 
@@ -44,6 +47,14 @@ class CompletedGridLabels {
   /// outside the grid, or before the first grid. Ties go to the smaller
   /// class id.
   void relabel(Scan& scan) const;
+  /// Grows cluster `c` of `scan` (its class from relabel) over the completed
+  /// columns of its class that are 4-connected to the columns of its hits,
+  /// within extent_max_m of its centre: the parts of an object the sensor
+  /// does not see (the far side of a parked car) that the network completed.
+  /// A box keeps its yaw and grows to the columns' centres along its axes; a
+  /// circle keeps its centre and grows its radius to the farthest column
+  /// centre. Does nothing without a fresh grid or for an unknown cluster.
+  void grow_extent(ScanCluster& c, const Scan& scan) const;
 
   bool has_grid() const { return !grid_.empty(); }
   const std::vector<uint8_t>& grid() const { return grid_; }
@@ -57,6 +68,10 @@ class CompletedGridLabels {
   std::shared_ptr<const SceneCompleter> completer_;
   CompletedGridLabelParams params_;
   std::vector<uint8_t> grid_;
+  /// Column (x, y) of world point p, or false outside the grid.
+  bool column_of(const Vec2& p, int& cx, int& cy) const;
+  Vec2 column_centre(int cx, int cy) const;
+
   std::vector<uint8_t> column_class_;  // per column: its most frequent obstacle class, or Empty
   Vec2 centre_ = Vec2::Zero();
   double grid_t_ = 0.0;

@@ -141,6 +141,8 @@ void ScanTracker::update(const Scan& input) {
   }
   const double t = scan->t;
   clusters_ = cluster_scan(*scan, params_.clustering);
+  if (completed_)
+    for (ScanCluster& c : clusters_) completed_->grow_extent(c, *scan);
 
   // ---- predict every moving-kind track to the scan time
   for (Track& tr : tracks_) {

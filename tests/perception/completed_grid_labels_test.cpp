@@ -129,3 +129,72 @@ TEST_CASE("the tracker in lmscnet mode reports the completer's class, and reject
   bad.perception_mode = "learned";
   CHECK_THROWS_AS(ScanTracker(bad), InputError);
 }
+
+namespace {
+
+/// A parked car of 5 x 2 columns, x from 2.8 to 4.8 and y from -0.4 to 0.4 (column centres x 3.0 ... 4.6).
+class CarCompleter : public SceneCompleter {
+ public:
+  const ssc::GridSpec& grid() const override { return grid_; }
+  bool needs_free_space() const override { return false; }
+  std::vector<uint8_t> complete(const ssc::SscFrame&) const override {
+    std::vector<uint8_t> g(grid_.voxel_count(), ssc::Empty);
+    for (int x = 39; x < 44; ++x)
+      for (int y = 31; y < 33; ++y) g[grid_.index(x, y, 2)] = ssc::Vehicle;
+    g[grid_.index(47, 32, 2)] = ssc::Vehicle;  // another car's voxel, not joined to this one
+    return g;
+  }
+
+ private:
+  ssc::GridSpec grid_;
+};
+
+}  // namespace
+
+TEST_CASE("a cluster's extent grows over the completed columns of its class joined to its hits",
+          "[perception][lmscnet]") {
+  CompletedGridLabelParams p;
+  CompletedGridLabels labels(std::make_shared<CarCompleter>(), p);
+  labels.update(cloud_at(0.0));
+  // The sensor sees the car's near (west) face only: hits along x = 3.05.
+  Scan scan;
+  scan.t = 0.1;
+  ScanCluster c;
+  for (int i = 0; i < 5; ++i) {
+    scan.rays.push_back(hit_at(3.05, -0.3 + 0.15 * i, SemanticClass::Unknown));
+    c.rays.push_back(i);
+  }
+  labels.relabel(scan);
+  for (const auto& r : scan.rays) REQUIRE(r.cls == SemanticClass::Vehicle);
+  c.cls = SemanticClass::Vehicle;
+  c.circle = false;
+  c.center = Vec2(3.05, 0.0);
+  c.half_extent = Vec2(0.02, 0.3);
+  c.yaw = 0.0;
+  ScanCluster grown = c;
+  labels.grow_extent(grown, scan);
+  // To the centres of the far columns (x = 4.6), not to the unjoined voxel at x = 6.2.
+  CHECK(grown.center.x() - grown.half_extent.x() == Approx(3.0));
+  CHECK(grown.center.x() + grown.half_extent.x() == Approx(4.6));
+  CHECK(grown.half_extent.y() == Approx(0.3));
+  SECTION("switched off, or a class the grid does not hold there, keeps the scan's extent") {
+    p.extent_from_grid = false;
+    CompletedGridLabels off(std::make_shared<CarCompleter>(), p);
+    off.update(cloud_at(0.0));
+    ScanCluster same = c;
+    off.grow_extent(same, scan);
+    CHECK(same.half_extent == c.half_extent);
+    ScanCluster person = c;
+    person.cls = SemanticClass::Person;
+    labels.grow_extent(person, scan);
+    CHECK(person.half_extent == c.half_extent);
+  }
+  SECTION("within extent_max_m of the centre") {
+    p.extent_max_m = 1.0;
+    CompletedGridLabels near(std::make_shared<CarCompleter>(), p);
+    near.update(cloud_at(0.0));
+    ScanCluster short_reach = c;
+    near.grow_extent(short_reach, scan);
+    CHECK(short_reach.center.x() + short_reach.half_extent.x() == Approx(3.8));  // centres within 1 m of x = 3.05
+  }
+}
