@@ -18,21 +18,6 @@
 
 namespace ranav {
 
-namespace {
-
-/// `block.key=value` strings as {"block": {"key": value}}.
-nlohmann::json sets_to_json(const std::vector<std::string>& sets) {
-  nlohmann::json j = nlohmann::json::object();
-  for (const std::string& s : sets) {
-    const size_t eq = s.find('='), dot = s.find('.');
-    if (eq == std::string::npos || dot == std::string::npos || dot > eq || dot == 0 || dot + 1 == eq)
-      throw InputError("--set " + s + ": expected block.key=value (blocks: ssc, lidar3d, tree, gt, scene, pose)");
-    j[s.substr(0, dot)][s.substr(dot + 1, eq - dot - 1)] = parse_set_value(s.substr(eq + 1));
-  }
-  return j;
-}
-
-}  // namespace
 
 void register_dataset(CLI::App& app, int& exit_code) {
   struct Args {
@@ -60,7 +45,7 @@ void register_dataset(CLI::App& app, int& exit_code) {
                   "e.g. ssc.voxel_m=0.2 or scene.trees_max=20 (repeatable)");
   cmd->callback([args, &exit_code] {
     ssc::DatasetParams params;
-    params.apply(sets_to_json(args->sets), "--set");
+    params.apply(block_sets_to_json(args->sets, "ssc, lidar3d, tree, gt, scene, pose"), "--set");
     const nlohmann::json provenance = {{"command", joined_command_line()}};
     const double t0 = thread_cpu_seconds();
     const ssc::DatasetStats stats =

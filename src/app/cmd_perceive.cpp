@@ -49,6 +49,7 @@ void register_perceive(CLI::App& app, int& exit_code) {
   struct Args {
     std::string cloud, model = "results/models/lmscnet.pt", out;
     std::vector<double> pose{0.0, 0.0, ssc::SensorPose{}.height, 0.0};
+    std::vector<std::string> sets;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -64,7 +65,21 @@ void register_perceive(CLI::App& app, int& exit_code) {
       ->delimiter(',')
       ->expected(4)
       ->capture_default_str();
+  cmd->add_option("--set", args->sets,
+                  "block.key=value for the risk map: risk.* (RiskParams, e.g. risk.sigma_factor=2) and types.* "
+                  "(obstacle types of the completed classes); repeatable");
   cmd->callback([args, &exit_code] {
+    RiskParams risk_params;
+    ObstacleTypeParams types;
+    const nlohmann::json sets = block_sets_to_json(args->sets, "risk, types");
+    for (const auto& [block, keys] : sets.items()) {
+      if (block == "risk")
+        load_params(risk_params, keys, "/risk", "--set");
+      else if (block == "types")
+        load_params(types, keys, "/types", "--set");
+      else
+        throw InputError("--set " + block + ".*: unknown block '" + block + "'; blocks are risk, types");
+    }
     for (double v : args->pose)
       if (!std::isfinite(v)) throw InputError("--pose: every value must be a finite number");
     const ssc::SensorPose pose{args->pose[0], args->pose[1], args->pose[2], args->pose[3]};
@@ -89,11 +104,11 @@ void register_perceive(CLI::App& app, int& exit_code) {
     const double inference_ms = 1e3 * (thread_cpu_seconds() - t0);
 
     const Vec2 centre(pose.x, pose.y), half = 0.5 * grid.voxel_m * Vec2(grid.nx, grid.ny);
-    const std::vector<PerceivedObject> objects = ssc::column_objects(completed, grid, centre);
+    const std::vector<PerceivedObject> objects = ssc::column_objects(completed, grid, centre, types);
     std::vector<RiskSource> sources;
     for (const PerceivedObject& o : objects) sources.push_back(risk_source_of(o));
     t0 = thread_cpu_seconds();
-    RiskGridMap risk = RiskGridMap::covering(centre - half, centre + half);
+    RiskGridMap risk = RiskGridMap::covering(centre - half, centre + half, risk_params);
     risk.add_sources(sources);
     const double risk_ms = 1e3 * (thread_cpu_seconds() - t0);
     double risk_max = 0.0;
@@ -126,6 +141,7 @@ void register_perceive(CLI::App& app, int& exit_code) {
         {"first_inference_cpu_ms", first_inference_ms},
         {"inference_cpu_ms", inference_ms},
         {"risk_cpu_ms", risk_ms},
+        {"risk_params", params_to_json(risk_params)},
         {"command", joined_command_line()}};
     write_file_atomic(out + "/perceive.json", summary.dump(2) + "\n");
     std::printf("%s: %zu points, %zu occupied input voxels; %s completed in %.1f ms (one thread); %zu risk sources, "

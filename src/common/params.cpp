@@ -153,6 +153,17 @@ std::string did_you_mean(const std::string& word, const std::vector<std::string>
   return best;
 }
 
+nlohmann::json block_sets_to_json(const std::vector<std::string>& sets, const std::string& blocks) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const std::string& s : sets) {
+    const size_t eq = s.find('='), dot = s.find('.');
+    if (eq == std::string::npos || dot == std::string::npos || dot > eq || dot == 0 || dot + 1 == eq)
+      throw InputError("--set " + s + ": expected block.key=value (blocks: " + blocks + ")");
+    j[s.substr(0, dot)][s.substr(dot + 1, eq - dot - 1)] = parse_set_value(s.substr(eq + 1));
+  }
+  return j;
+}
+
 nlohmann::json parse_set_value(const std::string& text) {
   auto j = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
   if (j.is_discarded()) return nlohmann::json(text);

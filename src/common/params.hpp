@@ -60,6 +60,10 @@ std::string did_you_mean(const std::string& word, const std::vector<std::string>
 /// arrays, quoted strings), otherwise the raw text as a string.
 nlohmann::json parse_set_value(const std::string& text);
 
+/// `block.key=value` strings as {"block": {"key": value}}; throws InputError
+/// naming the malformed --set and the known `blocks` (for the message).
+nlohmann::json block_sets_to_json(const std::vector<std::string>& sets, const std::string& blocks);
+
 /// Loads a parameter struct from JSON, throwing InputError naming `where`.
 template <class T>
 void load_params(T& params, const nlohmann::json& obj, const std::string& pointer,

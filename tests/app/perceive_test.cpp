@@ -64,6 +64,19 @@ TEST_CASE("perceive completes a small cloud into figures and a summary, the same
   REQUIRE(b.code == 0);
   CHECK(test::read_text(dir / "a" / "semantic.png") == test::read_text(dir / "b" / "semantic.png"));
   CHECK(test::read_text(dir / "a" / "risk.png") == test::read_text(dir / "b" / "risk.png"));
+
+  // --set reaches the risk map: twice every class's weight about doubles the
+  // maximum (the sources' cut-off radius grows a little with the weight).
+  std::string twice;
+  for (const char* k : {"k_building", "k_wall", "k_tree", "k_vehicle", "k_person", "k_unknown"})
+    twice += std::string(" --set risk.") + k + "=" + std::to_string(2.0 * s["risk_params"][k].get<double>());
+  const test::CliResult c = test::run_ranav("perceive " + common + (dir / "c").string() + twice);
+  INFO(c.output);
+  REQUIRE(c.code == 0);
+  const nlohmann::json sc = nlohmann::json::parse(test::read_text(dir / "c" / "perceive.json"));
+  CHECK(sc["risk_params"]["k_person"] == Approx(2.0 * s["risk_params"]["k_person"].get<double>()));
+  REQUIRE(s["risk_max"].get<double>() > 0.0);
+  CHECK(sc["risk_max"].get<double>() == Approx(2.0 * s["risk_max"].get<double>()).epsilon(0.05));
 }
 
 TEST_CASE("perceive: a malformed cloud, a missing model or a bad pose exits 2 naming it", "[app][perceive]") {
@@ -85,5 +98,11 @@ TEST_CASE("perceive: a malformed cloud, a missing model or a bad pose exits 2 na
   r = test::run_ranav("perceive " + cloud.string() + " --pose 1,2,x,0 --out " + (dir / "o").string());
   CHECK(r.code == 2);
   CHECK(r.output.find("--pose") != std::string::npos);
+  for (const char* set : {"risk.no_such_key=1", "riks.k=1", "risk.k_person=-1", "k=1"}) {
+    r = test::run_ranav("perceive " + cloud.string() + " --set " + set + " --out " + (dir / "o").string());
+    INFO(set << ": " << r.output);
+    CHECK(r.code == 2);
+    CHECK(r.output.find("--set") != std::string::npos);
+  }
   CHECK_FALSE(fs::exists(dir / "o"));
 }
