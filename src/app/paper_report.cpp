@@ -275,13 +275,13 @@ void noise_section(std::ostringstream& md, const ReproduceReport& rep) {
     const SummaryRow* clean = find_row(rep.closed_loop.rows, scene, "ranav");
     if (!ego || !clean) continue;
     const double gain = clean->success_rate - ego->success_rate;
-    md << "**" << scene_title(scene) << ".** With clean labels, full RA-Nav is " << pct(gain)
-       << " points above EGO-Planner";
+    const auto versus = [](double g) { return pct(std::abs(g)) + (g < 0.0 ? " points below" : " points above"); };
+    md << "**" << scene_title(scene) << ".** With clean labels, full RA-Nav is " << versus(gain) << " EGO-Planner";
     for (size_t i = 1; i < cols.size(); ++i) {
       const SummaryRow* r = find_row(cols[i].batch->rows, scene, "ranav");
       if (!r) continue;
       const double g = r->success_rate - ego->success_rate;
-      md << "; with " << cols[i].title << " " << pct(g) << " points";
+      md << "; with " << cols[i].title << " " << versus(g);
       if (gain > 0.0) md << " (" << fmt("%.0f", 100.0 * g / gain) << " % of the advantage kept)";
     }
     md << ".\n\n";

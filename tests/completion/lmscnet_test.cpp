@@ -125,6 +125,13 @@ TEST_CASE("a few training steps on a tiny grid lower the loss", "[completion]") 
     std::vector<ssc::SscFrame> held_out{synthetic_frame(g, 100, false), synthetic_frame(g, 101, false)};
     const SscModel untrained = SscModel::create(variant(name), g, 1, 3);
     CHECK(evaluate_loss(r.model, held_out, r.weights) < evaluate_loss(untrained, held_out, r.weights));
+    if (name == "lmscnet") {
+      // One thread: the same data, parameters and seed give the same weights.
+      const SscTrainingResult again = train_ssc(frames, variant(name), train, 3);
+      const auto pa = r.model.impl().net->parameters(), pb = again.model.impl().net->parameters();
+      REQUIRE(pa.size() == pb.size());
+      for (size_t i = 0; i < pa.size(); ++i) CHECK(torch::equal(pa[i], pb[i]));
+    }
   }
 }
 
