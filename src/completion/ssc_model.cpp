@@ -39,8 +39,6 @@ nlohmann::json describe_json(const SscModel& m) {
   return meta;
 }
 
-}  // namespace
-
 void keep_tensor_buffers() {
   // libtorch frees a convolution's workspace (tens of MB at 64x64x8) after
   // every call; glibc returns blocks that large to the kernel, so each call
@@ -52,6 +50,8 @@ void keep_tensor_buffers() {
     mallopt(M_TRIM_THRESHOLD, 512 << 20);
   });
 }
+
+}  // namespace
 
 void set_torch_threads(int threads) {
   torch::set_num_threads(std::max(1, threads));
