@@ -42,8 +42,9 @@ nlohmann::json describe_json(const SscModel& m) {
 void keep_tensor_buffers() {
   // libtorch frees a convolution's workspace (tens of MB at 64x64x8) after
   // every call; glibc returns blocks that large to the kernel, so each call
-  // page-faulted its buffers in anew: a third of inference time was page
-  // faults (perf). Blocks up to 256 MiB now stay in the heap.
+  // page-faulted its buffers in anew: a quarter of the samples were page
+  // faults (perf) and a third of the run system time. Blocks up to 256 MiB
+  // now stay in the heap.
   static std::once_flag once;
   std::call_once(once, [] {
     mallopt(M_MMAP_THRESHOLD, 256 << 20);
