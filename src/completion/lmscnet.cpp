@@ -20,38 +20,30 @@ void count_deconv(MacCounter* mac, const torch::Tensor& in, int64_t out_channels
   if (mac) mac->macs += in.numel() * out_channels * kernel_volume;
 }
 
-// Inference without gradients calls oneDNN directly (see conv3 below).
-bool direct_onednn(const torch::Tensor& x) {
-  return !torch::GradMode::is_enabled() && x.scalar_type() == torch::kFloat32 && at::hasMKLDNN();
-}
-
-torch::Tensor conv2(nn::Conv2dImpl& c, const torch::Tensor& x) {
+// Without gradients the convolutions go straight to oneDNN: libtorch 1.13's
+// dispatcher sends a batch of one undilated Conv3d to its slow im2col path
+// (about 60x slower here), which a single closed-loop frame would hit. With a
+// batch of two or more it picks the same oneDNN kernels, so the results are
+// bit-identical either way (tested; the 2-D convolutions are routed too, or
+// their path differs by an ulp with the batch size).
+template <size_t D, class ConvImpl>
+torch::Tensor convolve(ConvImpl& c, const torch::Tensor& x) {
+  if (torch::GradMode::is_enabled() || x.scalar_type() != torch::kFloat32 || !at::hasMKLDNN()) return c.forward(x);
   const auto& o = c.options;
-  if (!direct_onednn(x)) return c.forward(x);
   return at::mkldnn_convolution(x.contiguous(), c.weight, o.bias() ? c.bias : torch::Tensor(),
-                                c10::get<torch::ExpandingArray<2>>(o.padding()), *o.stride(), *o.dilation(),
+                                c10::get<torch::ExpandingArray<D>>(o.padding()), *o.stride(), *o.dilation(),
                                 o.groups());
 }
 
 torch::Tensor conv(nn::Conv2d c, const torch::Tensor& x, MacCounter* mac) {
-  torch::Tensor y = conv2(*c, x);
+  torch::Tensor y = convolve<2>(*c, x);
   const auto& k = c->options.kernel_size();
   count_conv(mac, y, c->options.in_channels(), k->at(0) * k->at(1));
   return y;
 }
 
-// Without gradients the 3-D convolutions go straight to oneDNN: libtorch
-// 1.13's dispatcher sends a batch of one undilated Conv3d to its slow im2col
-// path (about 60x slower here), which a single closed-loop frame would hit.
-// With a batch of two or more the dispatcher picks the same oneDNN kernel,
-// so the results are bit-identical either way (tested).
 torch::Tensor conv3(nn::Conv3d c, const torch::Tensor& x, MacCounter* mac) {
-  const auto& o = c->options;
-  torch::Tensor y = direct_onednn(x)
-                        ? at::mkldnn_convolution(x.contiguous(), c->weight, o.bias() ? c->bias : torch::Tensor(),
-                                                 c10::get<torch::ExpandingArray<3>>(o.padding()), *o.stride(),
-                                                 *o.dilation(), o.groups())
-                        : c->forward(x);
+  torch::Tensor y = convolve<3>(*c, x);
   const auto& k = c->options.kernel_size();
   count_conv(mac, y, c->options.in_channels(), k->at(0) * k->at(1) * k->at(2));
   return y;
@@ -87,7 +79,7 @@ torch::Tensor encode(nn::Sequential& level, const torch::Tensor& x, MacCounter* 
   torch::Tensor y = x;
   for (auto& m : *level) {
     if (auto* c = m.ptr()->as<nn::Conv2dImpl>()) {
-      torch::Tensor out = conv2(*c, y);
+      torch::Tensor out = convolve<2>(*c, y);
       const auto& k = c->options.kernel_size();
       count_conv(mac, out, c->options.in_channels(), k->at(0) * k->at(1));
       y = out;
