@@ -47,6 +47,10 @@ class AStarSearch {
   /// Same, on an existing graph view.
   GridPath search(const GridGraph& graph, Cell start, Cell goal);
 
+  /// Allocates (and touches) the per-cell state for grids of `cells` cells,
+  /// so that a search on such a grid allocates nothing of that size.
+  void reserve(size_t cells) { begin_search(cells); }
+
   const AStarParams& params() const { return params_; }
   AStarParams& params() { return params_; }
 

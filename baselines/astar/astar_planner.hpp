@@ -25,6 +25,7 @@ class AStarPlanner : public GridPlanner {
 
  protected:
   GridPath search(const Grid2D<uint8_t>& grid, Cell start, Cell goal) override;
+  void on_reset(const Grid2D<uint8_t>& grid, Cell, Cell) override { search_.reserve(grid.size()); }
 
  private:
   AStarSearch search_;

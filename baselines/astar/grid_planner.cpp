@@ -40,7 +40,7 @@ void GridPlanner::reset(const RobotState& start, const Vec2& goal, const RobotLi
   pending_changes_ = nullptr;
   last_scan_t_ = last_plan_t_ = 0.0;
   goal_blocked_scans_ = no_path_scans_ = 0;
-  on_reset();
+  on_reset(map_->plan_grid(), map_->cell_of(start.p), goal_cell_);
 }
 
 PlanResult GridPlanner::fail(PlanResult::Status status, std::string message) const {

@@ -33,11 +33,11 @@ class DStarPlanner : public GridPlanner {
  protected:
   GridPath search(const Grid2D<uint8_t>& grid, Cell start, Cell goal) override;
   void on_map_changed(const std::vector<CellChange>& changes) override;
-  void on_reset() override { dstar_.reset(); }
+  void on_reset(const Grid2D<uint8_t>& grid, Cell start, Cell goal) override;
 
  private:
   DStarLiteParams search_params_;
-  std::unique_ptr<DStarLite> dstar_;  // made at the first search, from the grid of that moment
+  std::unique_ptr<DStarLite> dstar_;  // made at reset on the empty grid; every scan's changes repair it
 };
 
 /// The registry entry of `dstar`.

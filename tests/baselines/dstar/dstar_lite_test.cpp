@@ -110,6 +110,45 @@ TEST_CASE("D* Lite after random cell changes and start moves equals A* from scra
   }
 }
 
+// The closed-loop `dstar` makes its D* Lite at reset on the empty grid (so the
+// per-cell state is allocated outside the planning calls) and hands it the
+// first scan's changes: that must be the very search a D* Lite made from the
+// first scan's grid runs.
+TEST_CASE("D* Lite made on an empty grid and given the map before its first replan plans as one made on the map",
+          "[dstar]") {
+  TestRng rng(97531);
+  int compared = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const int w = 5 + rng.below(40);
+    const int h = 5 + rng.below(40);
+    const Grid2D<uint8_t> map = random_grid(rng, w, h, 0.05 * rng.below(7), false);
+    const Cell reset_start{rng.below(w), rng.below(h)};
+    const Cell start = rng.below(2) == 0 ? reset_start : Cell{rng.below(w), rng.below(h)};
+    const Cell goal{rng.below(w), rng.below(h)};
+    std::vector<CellChange> changes;
+    for (size_t i = 0; i < map.size(); ++i)
+      if (map.at_index(i) != 0) changes.push_back({map.cell_of(i), map.at_index(i)});
+
+    DStarLite early(Grid2D<uint8_t>(w, h), reset_start, goal);
+    early.update_cells(changes);
+    early.move_start(start);
+    DStarLite late(map, start, goal);
+    const GridPath a = early.replan();
+    const GridPath b = late.replan();
+    INFO("trial " << trial << " " << w << "x" << h);
+    REQUIRE(a.status == b.status);
+    CHECK(a.cells == b.cells);
+    CHECK(a.cost == b.cost);
+    // A moved start re-keys the queued goal once (k_m grew): at most one more pop.
+    if (start == reset_start)
+      CHECK(a.expansions == b.expansions);
+    else
+      CHECK((a.expansions == b.expansions || a.expansions == b.expansions + 1));
+    compared += a.status == SearchStatus::Found;
+  }
+  CHECK(compared > 30);
+}
+
 TEST_CASE("D* Lite replanning after a local change expands less than the first search", "[dstar]") {
   TestRng rng(31);
   Grid2D<uint8_t> g = random_grid(rng, 100, 100, 0.2, false);
