@@ -27,10 +27,10 @@ struct LowerPriority {
 }  // namespace
 
 void AStarSearch::begin_search(size_t cells) {
-  if (nodes_.size() != cells) {
-    nodes_.assign(cells, Node{0, 0, -1, 0, 0});
-    generation_ = 0;
-  }
+  // Grow only: a search on a smaller grid reads the first `cells` nodes, whose
+  // stamps are all older than this search's generation. Re-filling the array
+  // for every new window size cost more than some searches.
+  if (nodes_.size() < cells) nodes_.resize(cells, Node{0, 0, -1, 0, 0});
   if (++generation_ == 0) {  // wrapped: stamps from 2^32 searches ago would look current
     for (Node& n : nodes_) n.stamp = 0;
     generation_ = 1;

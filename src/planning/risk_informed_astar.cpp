@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "common/error.hpp"
 
@@ -18,13 +19,23 @@ const char* to_string(RAStarResult::Status s) {
 
 namespace {
 
+// An unsigned integer that orders as the (finite, non-NaN) double x does:
+// the sign bit set for x >= 0, every bit flipped for x < 0. Adding 0.0 first
+// makes -0.0 into +0.0, which compare equal as doubles.
+inline uint64_t order_bits(double x) {
+  uint64_t b;
+  const double y = x + 0.0;
+  std::memcpy(&b, &y, sizeof b);
+  return (b >> 63) ? ~b : b | (uint64_t{1} << 63);
+}
+
 // The pop order: smallest f, then largest g, then smallest index. std heap
 // functions keep the "largest" on top, so "a < b" means a pops after b.
 struct PopsLater {
   template <class E>
   bool operator()(const E& a, const E& b) const {
-    if (a.f != b.f) return a.f > b.f;
-    if (a.g != b.g) return a.g < b.g;
+    if (a.f_key != b.f_key) return a.f_key > b.f_key;
+    if (a.g_key != b.g_key) return a.g_key > b.g_key;
     return a.index > b.index;
   }
 };
@@ -44,10 +55,10 @@ bool same_geometry(const Grid2D<uint8_t>& a, const RiskGridMap& b) {
 RiskInformedAStar::RiskInformedAStar(RAStarParams params) : params_(std::move(params)) {}
 
 void RiskInformedAStar::begin_search(size_t cells) {
-  if (nodes_.size() != cells) {
-    nodes_.assign(cells, Node{0.0, -1, 0, 0});
-    generation_ = 0;
-  }
+  // Grow only: a search on a smaller grid reads the first `cells` nodes, whose
+  // stamps are all older than this search's generation. Re-filling the array
+  // for every new window size cost more than some searches.
+  if (nodes_.size() < cells) nodes_.resize(cells, Node{0.0, -1, 0, 0});
   if (++generation_ == 0) {  // wrapped: clear the stamps once every 2^32 searches
     for (auto& n : nodes_) n.stamp = 0;
     generation_ = 1;
@@ -106,6 +117,8 @@ RAStarResult RiskInformedAStar::search(const Grid2D<uint8_t>& occ, const RiskGri
   auto center = [&](int x, int y) { return Vec2(origin.x() + (x + 0.5) * res, origin.y() + (y + 0.5) * res); };
   const bool octile = params_.octile();
   const double diag_extra = diag - res;
+  int offset[8];  // index step of each move
+  for (int m = 0; m < 8; ++m) offset[m] = kMoves[m].dy * W + kMoves[m].dx;
   // The heuristic h of eq. 9: the Euclidean distance (paper) or the octile distance.
   auto heuristic = [&](int x, int y, const Vec2& p) {
     if (!octile) return (p_goal - p).norm();
@@ -121,7 +134,7 @@ RAStarResult RiskInformedAStar::search(const Grid2D<uint8_t>& occ, const RiskGri
     s.parent = -1;
     s.stamp = gen;
     s.closed = 0;
-    open_.push_back({heuristic(start.x, start.y, occ.cell_center(start)), 0.0, s_idx});
+    open_.push_back({order_bits(heuristic(start.x, start.y, occ.cell_center(start))), ~order_bits(0.0), s_idx});
   }
 
   const PopsLater later;
@@ -133,7 +146,7 @@ RAStarResult RiskInformedAStar::search(const Grid2D<uint8_t>& occ, const RiskGri
     Node& cur = nodes_[e.index];
     // Stale entry: closed, or the node got a strictly smaller g after this push
     // (g only ever decreases, so the live entry is the one with the node's g).
-    if (cur.closed || e.g != cur.g) continue;
+    if (cur.closed || e.g_key != ~order_bits(cur.g)) continue;
     if (e.index == goal_idx) {
       found = true;
       break;
@@ -149,14 +162,16 @@ RAStarResult RiskInformedAStar::search(const Grid2D<uint8_t>& occ, const RiskGri
     const int cx = static_cast<int>(e.index % static_cast<uint32_t>(W));
     const int cy = static_cast<int>(e.index / static_cast<uint32_t>(W));
     const Vec2 p_curr = center(cx, cy);
+    // A cell off the border has all eight neighbours in the grid.
+    const bool interior = cx > 0 && cy > 0 && cx < W - 1 && cy < H - 1;
     for (int m = 0; m < 8; ++m) {
       const int nx = cx + kMoves[m].dx, ny = cy + kMoves[m].dy;
-      if (nx < 0 || ny < 0 || nx >= W || ny >= H) continue;
-      const size_t ni = static_cast<size_t>(ny) * W + nx;
+      if (!interior && (nx < 0 || ny < 0 || nx >= W || ny >= H)) continue;
+      const size_t ni = e.index + static_cast<size_t>(static_cast<ptrdiff_t>(offset[m]));
       if (blocked[ni]) continue;
       const bool diagonal = m >= 4;
       // No corner cutting: both orthogonal cells the diagonal passes between must be free.
-      if (diagonal && (blocked[static_cast<size_t>(cy) * W + nx] || blocked[static_cast<size_t>(ny) * W + cx]))
+      if (diagonal && (blocked[e.index + kMoves[m].dx] || blocked[e.index + static_cast<ptrdiff_t>(kMoves[m].dy) * W]))
         continue;
       Node& nxt = nodes_[ni];
       const bool seen = nxt.stamp == gen;
@@ -183,19 +198,22 @@ RAStarResult RiskInformedAStar::search(const Grid2D<uint8_t>& occ, const RiskGri
       double f = g_new + heuristic(nx, ny, p_next);
       if (mode == RAStarMode::Paper) {
         const RiskSample& rs = sample(ni);
-        // Eq. 9: f = g + h + lambda R(p) + alpha G(p), G by eq. 10-12.
+        // Eq. 9: f = g + h + lambda R(p) + alpha G(p), G by eq. 10-12. With no
+        // moving obstacle eq. 11 is always its first case, G = grad R . d_air
+        // (the same product gradient_guidance forms).
         double G = 0.0;
         if (use_guidance)
-          G = gradient_guidance(p_curr, p_next, rs.gradient, dynamic, params_.influence_radius,
-                                params_.n_ref, params_.epsilon)
-                  .value;
+          G = dynamic.empty() ? rs.gradient.dot(p_next - p_curr)
+                              : gradient_guidance(p_curr, p_next, rs.gradient, dynamic,
+                                                  params_.influence_radius, params_.n_ref, params_.epsilon)
+                                    .value;
         f += lambda * rs.risk + alpha * G;
       }
       nxt.g = g_new;
       nxt.parent = static_cast<int32_t>(e.index);
       nxt.stamp = gen;
       nxt.closed = 0;
-      open_.push_back({f, g_new, static_cast<uint32_t>(ni)});
+      open_.push_back({order_bits(f), ~order_bits(g_new), static_cast<uint32_t>(ni)});
       std::push_heap(open_.begin(), open_.end(), later);
     }
   }

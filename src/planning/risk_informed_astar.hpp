@@ -68,9 +68,11 @@ class RiskInformedAStar {
     uint32_t stamp;  // == generation_ when g, parent and closed belong to this search
     uint8_t closed;
   };
+  // f and g as integers that order as the doubles do (order_bits), so that
+  // the heap compares integers: the same pop order, cheaper comparisons.
   struct OpenEntry {
-    double f;
-    double g;
+    uint64_t f_key;
+    uint64_t g_key;  // ~order_bits(g): a larger g has a smaller key and pops first
     uint32_t index;
   };
 
