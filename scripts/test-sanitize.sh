@@ -13,7 +13,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
-modules=${RANAV_SANITIZE_TESTS:-"scenario world sensing risk perception trajectory control metrics planning"}
+modules=${RANAV_SANITIZE_TESTS:-"common scenario world sensing risk perception trajectory control metrics planning"}
 jobs=$(nproc 2>/dev/null || echo 2)
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)

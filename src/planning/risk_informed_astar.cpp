@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 
 #include "common/error.hpp"
+#include "common/order_bits.hpp"
 
 namespace ranav {
 
@@ -18,16 +18,6 @@ const char* to_string(RAStarResult::Status s) {
 }
 
 namespace {
-
-// An unsigned integer that orders as the (finite, non-NaN) double x does:
-// the sign bit set for x >= 0, every bit flipped for x < 0. Adding 0.0 first
-// makes -0.0 into +0.0, which compare equal as doubles.
-inline uint64_t order_bits(double x) {
-  uint64_t b;
-  const double y = x + 0.0;
-  std::memcpy(&b, &y, sizeof b);
-  return (b >> 63) ? ~b : b | (uint64_t{1} << 63);
-}
 
 // The pop order: smallest f, then largest g, then smallest index. std heap
 // functions keep the "largest" on top, so "a < b" means a pops after b.
