@@ -56,6 +56,9 @@ class CompletedGridLabels {
   /// centre. Does nothing without a fresh grid or for an unknown cluster.
   void grow_extent(ScanCluster& c, const Scan& scan) const;
 
+  /// The 3-D sensing the completer was trained with (SceneCompleter::sensor).
+  CompletionSensor sensor() const { return completer_->sensor(); }
+
   bool has_grid() const { return !grid_.empty(); }
   const std::vector<uint8_t>& grid() const { return grid_; }
   /// World position of the grid's horizontal centre (the 3-D sensor's x, y).

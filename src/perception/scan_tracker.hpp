@@ -76,6 +76,8 @@ class ScanTracker : public Perception {
   const ScanTrackerParams& params() const { return params_; }
   /// 3-D scans wanted per second of simulated time (perception_mode=lmscnet), else 0.
   double cloud_period_s() const { return completed_ ? params_.completion.period_s : 0.0; }
+  /// The 3-D LiDAR and tree solids those scans should have: the completer's training sensing.
+  CompletionSensor cloud_sensor() const { return completed_ ? completed_->sensor() : CompletionSensor{}; }
   /// The learned labels (perception_mode=lmscnet), else null.
   const CompletedGridLabels* completed_grid() const { return completed_ ? &*completed_ : nullptr; }
 

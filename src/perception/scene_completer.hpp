@@ -11,8 +11,18 @@
 #include <vector>
 
 #include "perception/ssc/ssc_grid.hpp"
+#include "sensing/lidar3d.hpp"
+#include "world/obstacle_solid.hpp"
 
 namespace ranav {
+
+/// The 3-D sensing a completer learned from: the LiDAR of its training data
+/// and the solids that data gave trees. The closed loop scans with these, so
+/// that the network sees the sensor it was trained for.
+struct CompletionSensor {
+  Lidar3DSpec lidar;
+  TreeShape tree;
+};
 
 class SceneCompleter {
  public:
@@ -25,6 +35,8 @@ class SceneCompleter {
   /// one frame. Safe to call from several threads; the same frame gives the
   /// same grid.
   virtual std::vector<uint8_t> complete(const ssc::SscFrame& frame) const = 0;
+  /// The sensing of the training data (the defaults when the completer does not record it).
+  virtual CompletionSensor sensor() const { return {}; }
 };
 
 using SceneCompleterLoader = std::function<std::shared_ptr<const SceneCompleter>(const std::string& path)>;

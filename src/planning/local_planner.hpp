@@ -86,6 +86,7 @@ class LocalPlanner : public Planner {
   const WorldModel* world() const { return world_.get(); }
   const Perception* perception() const override { return world_ ? world_->perception() : nullptr; }
   double cloud_period_s() const override { return world_ ? world_->cloud_period_s() : 0.0; }
+  CompletionSensor cloud_sensor() const override { return world_ ? world_->cloud_sensor() : CompletionSensor{}; }
 
  private:
   /// Front end + back-end from `start` at time t; stores the result in traj_.

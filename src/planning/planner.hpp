@@ -11,6 +11,7 @@
 #include "common/geometry.hpp"
 #include "common/params.hpp"
 #include "perception/perception.hpp"
+#include "perception/scene_completer.hpp"
 #include "common/rng.hpp"
 #include "sensing/scan.hpp"
 #include "trajectory/trajectory.hpp"
@@ -85,6 +86,9 @@ class Planner {
   /// The period (s) at which the planner's perception wants a 3-D scan with
   /// its 2-D scan (Scan::cloud), asked after reset(); 0 (the default): never.
   virtual double cloud_period_s() const { return 0.0; }
+  /// The 3-D LiDAR and tree solids of those scans (asked after reset(), when
+  /// cloud_period_s() > 0): a learned perception's training sensing.
+  virtual CompletionSensor cloud_sensor() const { return {}; }
 };
 
 /// Creates planners by name with their parameters.

@@ -59,6 +59,7 @@ class WorldModel {
   const Perception* perception() const { return tracker_.get(); }
   /// 3-D scans wanted per simulated second (learned perception), else 0.
   double cloud_period_s() const { return tracker_ ? tracker_->cloud_period_s() : 0.0; }
+  CompletionSensor cloud_sensor() const { return tracker_ ? tracker_->cloud_sensor() : CompletionSensor{}; }
   /// Perceived objects (empty without the semantic part).
   const std::vector<PerceivedObject>& objects() const;
   /// Rasterises the risk over the box around `a` and `b` (plus the margin).

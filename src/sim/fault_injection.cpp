@@ -61,6 +61,7 @@ class FaultyPlanner : public Planner {
   const Perception* perception() const override { return inner_->perception(); }
   void integrate(const Scan& scan) override { inner_->integrate(scan); }
   double cloud_period_s() const override { return inner_->cloud_period_s(); }
+  CompletionSensor cloud_sensor() const override { return inner_->cloud_sensor(); }
 
   PlanResult plan(const PlannerInput& in) override {
     if (mode_ == "throw") throw std::runtime_error("fault injection: the planner throws");

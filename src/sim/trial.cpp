@@ -223,13 +223,15 @@ void TrialRun::fly() {
   planner_->reset(st, s_.robot.goal, limits_);
   // A 3-D scan at the robot's altitude with the 2-D scan, at the period the
   // planner's perception asks for (learned semantics; the planners fly on
-  // the 2-D scan either way).
+  // the 2-D scan either way), with the LiDAR and tree solids the network
+  // was trained on.
   const double cloud_period = planner_->cloud_period_s();
   std::optional<Schedule> clouds;
   std::optional<Lidar3D> lidar3d;
   if (cloud_period > 0.0 && std::isfinite(cloud_period)) {
     clouds.emplace(1.0 / cloud_period, dt);
-    lidar3d.emplace(Lidar3DSpec(), TreeShape(),
+    const CompletionSensor sensor = planner_->cloud_sensor();
+    lidar3d.emplace(sensor.lidar, sensor.tree,
                     RandomStream(opt_.master_seed, s_.name, static_cast<uint64_t>(trial_), "lidar3d"));
   }
   hash_.add(st.p, st.v);

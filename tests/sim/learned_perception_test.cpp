@@ -101,3 +101,42 @@ TEST_CASE("oracle perception asks for no 3-D scan", "[sim][perception]") {
   REQUIRE_FALSE(seen.classes.empty());
   for (SemanticClass c : seen.classes) CHECK(c == SemanticClass::Person);
 }
+
+namespace {
+
+/// OneClassCompleter that says it was trained on another LiDAR.
+class EightChannelCompleter : public OneClassCompleter {
+ public:
+  EightChannelCompleter() : OneClassCompleter(ssc::Tree) {}
+  CompletionSensor sensor() const override {
+    CompletionSensor s;
+    s.lidar.channels = 8;
+    s.lidar.h_resolution_deg = 2.0;
+    return s;
+  }
+};
+
+struct CloudSizes : TrialObserver {
+  std::vector<size_t> rays;
+  void on_step(const World&, const RobotState&, const Scan*, const Trajectory*) override {}
+  void on_scan(const World&, const RobotState&, const Scan& scan, const Perception*) override {
+    if (scan.cloud) rays.push_back(scan.cloud->rays.size());
+  }
+};
+
+}  // namespace
+
+TEST_CASE("the closed loop's 3-D LiDAR is the one the completer was trained on", "[sim][perception]") {
+  auto completer = std::make_shared<EightChannelCompleter>();
+  set_scene_completer_loader([&](const std::string&) -> std::shared_ptr<const SceneCompleter> { return completer; });
+  Scenario s = standing_person_scene();
+  s.planner["ranav"]["lmscnet_model"] = "stand-in, 8 channels";
+  CloudSizes clouds;
+  const TrialRecord r = run_trial(s, "ranav", 0, TrialOptions{}, &clouds);
+  set_scene_completer_loader(nullptr);
+  INFO(r.message);
+  CHECK(r.outcome == Outcome::Success);
+  REQUIRE_FALSE(clouds.rays.empty());
+  for (size_t n : clouds.rays) CHECK(n == 180u * 8u);  // 360 / 2 degrees x 8 channels
+  CHECK(clouds.rays.size() == completer->heights.size());
+}
