@@ -3,17 +3,18 @@
 # (-DRANAV_SANITIZE=ON, GCC) in build-asan/. Any sanitizer report fails the
 # run: UBSan halts on the first error, LeakSanitizer checks every test process.
 #
-# Which tests: the unit tests of the stage libraries, RANAV_SANITIZE_TESTS
-# (default below: every tests/<module> whose code does not run whole
-# closed-loop trials). Left out for time, and run unsanitized by
-# scripts/test.sh: sim, the baselines (astar, dstar, ego, straight), app
-# (the CLI end to end), render, pathbench and regression_success_counts,
-# which fly full trials or sweeps and are most of the suite's run time.
+# Which tests: RANAV_SANITIZE_TESTS (default below): the stage libraries'
+# unit tests, the baselines' (astar, dstar, ego, straight) and the trial
+# loop's (sim), whose closed-loop scenes fly every planner (about 55 s of
+# the run under the sanitizers; the libraries they need are built anyway,
+# since every test binary knows the path of `ranav`). Left out for time, and
+# run unsanitized by scripts/test.sh: app (the CLI end to end, batches of
+# trials), render, pathbench and regression_success_counts.
 # Usage: scripts/test-sanitize.sh [extra ctest arguments]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
-modules=${RANAV_SANITIZE_TESTS:-"common scenario world sensing risk perception trajectory control metrics planning"}
+modules=${RANAV_SANITIZE_TESTS:-"common scenario world sensing risk perception trajectory control metrics planning astar dstar straight ego sim"}
 jobs=$(nproc 2>/dev/null || echo 2)
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
