@@ -107,8 +107,6 @@ RAStarResult RiskInformedAStar::search(const Grid2D<uint8_t>& occ, const RiskGri
   auto center = [&](int x, int y) { return Vec2(origin.x() + (x + 0.5) * res, origin.y() + (y + 0.5) * res); };
   const bool octile = params_.octile();
   const double diag_extra = diag - res;
-  int offset[8];  // index step of each move
-  for (int m = 0; m < 8; ++m) offset[m] = kMoves[m].dy * W + kMoves[m].dx;
   // The heuristic h of eq. 9: the Euclidean distance (paper) or the octile distance.
   auto heuristic = [&](int x, int y, const Vec2& p) {
     if (!octile) return (p_goal - p).norm();
@@ -152,16 +150,14 @@ RAStarResult RiskInformedAStar::search(const Grid2D<uint8_t>& occ, const RiskGri
     const int cx = static_cast<int>(e.index % static_cast<uint32_t>(W));
     const int cy = static_cast<int>(e.index / static_cast<uint32_t>(W));
     const Vec2 p_curr = center(cx, cy);
-    // A cell off the border has all eight neighbours in the grid.
-    const bool interior = cx > 0 && cy > 0 && cx < W - 1 && cy < H - 1;
     for (int m = 0; m < 8; ++m) {
       const int nx = cx + kMoves[m].dx, ny = cy + kMoves[m].dy;
-      if (!interior && (nx < 0 || ny < 0 || nx >= W || ny >= H)) continue;
-      const size_t ni = e.index + static_cast<size_t>(static_cast<ptrdiff_t>(offset[m]));
+      if (nx < 0 || ny < 0 || nx >= W || ny >= H) continue;
+      const size_t ni = static_cast<size_t>(ny) * W + nx;
       if (blocked[ni]) continue;
       const bool diagonal = m >= 4;
       // No corner cutting: both orthogonal cells the diagonal passes between must be free.
-      if (diagonal && (blocked[e.index + kMoves[m].dx] || blocked[e.index + static_cast<ptrdiff_t>(kMoves[m].dy) * W]))
+      if (diagonal && (blocked[static_cast<size_t>(cy) * W + nx] || blocked[static_cast<size_t>(ny) * W + cx]))
         continue;
       Node& nxt = nodes_[ni];
       const bool seen = nxt.stamp == gen;
@@ -188,15 +184,12 @@ RAStarResult RiskInformedAStar::search(const Grid2D<uint8_t>& occ, const RiskGri
       double f = g_new + heuristic(nx, ny, p_next);
       if (mode == RAStarMode::Paper) {
         const RiskSample& rs = sample(ni);
-        // Eq. 9: f = g + h + lambda R(p) + alpha G(p), G by eq. 10-12. With no
-        // moving obstacle eq. 11 is always its first case, G = grad R . d_air
-        // (the same product gradient_guidance forms).
+        // Eq. 9: f = g + h + lambda R(p) + alpha G(p), G by eq. 10-12.
         double G = 0.0;
         if (use_guidance)
-          G = dynamic.empty() ? rs.gradient.dot(p_next - p_curr)
-                              : gradient_guidance(p_curr, p_next, rs.gradient, dynamic,
-                                                  params_.influence_radius, params_.n_ref, params_.epsilon)
-                                    .value;
+          G = gradient_guidance(p_curr, p_next, rs.gradient, dynamic, params_.influence_radius,
+                                params_.n_ref, params_.epsilon)
+                  .value;
         f += lambda * rs.risk + alpha * G;
       }
       nxt.g = g_new;
