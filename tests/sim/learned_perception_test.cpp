@@ -63,19 +63,29 @@ Scenario standing_person_scene() {
   return s;
 }
 
+/// Installs a loader that hands out `completer` for the scope's life (also
+/// when a check throws), so that no other test meets the stand-in.
+struct StandInLoader {
+  explicit StandInLoader(std::shared_ptr<const SceneCompleter> completer, std::string expected_path = "") {
+    set_scene_completer_loader([completer, expected_path](const std::string& path) {
+      if (!expected_path.empty()) CHECK(path == expected_path);
+      return completer;
+    });
+  }
+  ~StandInLoader() { set_scene_completer_loader(nullptr); }
+};
+
 }  // namespace
 
 TEST_CASE("learned perception gets a 3-D scan at its period and the robot's altitude, and its classes win",
           "[sim][perception]") {
   auto completer = std::make_shared<OneClassCompleter>(ssc::Tree);
-  set_scene_completer_loader([&](const std::string& path) -> std::shared_ptr<const SceneCompleter> {
-    CHECK(path == "stand-in");
-    return completer;
-  });
   const Scenario s = standing_person_scene();
   ClassesSeen seen;
-  const TrialRecord r = run_trial(s, "ranav", 0, TrialOptions{}, &seen);
-  set_scene_completer_loader(nullptr);
+  const TrialRecord r = [&] {
+    StandInLoader loader(completer, "stand-in");
+    return run_trial(s, "ranav", 0, TrialOptions{}, &seen);
+  }();
   INFO(r.message);
   REQUIRE(r.outcome == Outcome::Success);
   // One 3-D scan at t = 0, 0.5, 1.0, ... until the goal.
@@ -90,12 +100,13 @@ TEST_CASE("learned perception gets a 3-D scan at its period and the robot's alti
 
 TEST_CASE("oracle perception asks for no 3-D scan", "[sim][perception]") {
   auto completer = std::make_shared<OneClassCompleter>(ssc::Tree);
-  set_scene_completer_loader([&](const std::string&) -> std::shared_ptr<const SceneCompleter> { return completer; });
   Scenario s = standing_person_scene();
   s.planner["ranav"]["perception_mode"] = "oracle";
   ClassesSeen seen;
-  const TrialRecord r = run_trial(s, "ranav", 0, TrialOptions{}, &seen);
-  set_scene_completer_loader(nullptr);
+  const TrialRecord r = [&] {
+    StandInLoader loader(completer);
+    return run_trial(s, "ranav", 0, TrialOptions{}, &seen);
+  }();
   CHECK(r.outcome == Outcome::Success);
   CHECK(completer->heights.empty());
   REQUIRE_FALSE(seen.classes.empty());
@@ -128,12 +139,13 @@ struct CloudSizes : TrialObserver {
 
 TEST_CASE("the closed loop's 3-D LiDAR is the one the completer was trained on", "[sim][perception]") {
   auto completer = std::make_shared<EightChannelCompleter>();
-  set_scene_completer_loader([&](const std::string&) -> std::shared_ptr<const SceneCompleter> { return completer; });
   Scenario s = standing_person_scene();
   s.planner["ranav"]["lmscnet_model"] = "stand-in, 8 channels";
   CloudSizes clouds;
-  const TrialRecord r = run_trial(s, "ranav", 0, TrialOptions{}, &clouds);
-  set_scene_completer_loader(nullptr);
+  const TrialRecord r = [&] {
+    StandInLoader loader(completer, "stand-in, 8 channels");
+    return run_trial(s, "ranav", 0, TrialOptions{}, &clouds);
+  }();
   INFO(r.message);
   CHECK(r.outcome == Outcome::Success);
   REQUIRE_FALSE(clouds.rays.empty());
