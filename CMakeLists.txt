@@ -51,6 +51,9 @@ if(NOT RANAV_GIT_REVISION)
 endif()
 string(TOUPPER "${CMAKE_BUILD_TYPE}" RANAV_BUILD_TYPE_UPPER)
 set(RANAV_COMPILE_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${RANAV_BUILD_TYPE_UPPER}} -ffp-contract=off")
+# Where an installed ranav finds its runtime modules, relative to its own folder.
+include(GNUInstallDirs)
+file(RELATIVE_PATH RANAV_MODULE_DIR_FROM_BIN ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR}/ranav)
 configure_file(src/app/build_info.hpp.in ${RANAV_GENERATED_DIR}/ranav/build_info.hpp @ONLY)
 configure_file(src/scenario/schema_json.hpp.in ${RANAV_GENERATED_DIR}/ranav/schema_json.hpp @ONLY)
 # The exec planner protocol's schema, checked against every reply.
@@ -77,13 +80,14 @@ if(RANAV_PCH AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   add_compile_options(-Winvalid-pch)
 endif()
 # A target reuses ranav_pch, or with extra headers (its own flags, e.g.
-# torch's) precompiles its own set.
+# torch's) or OWN (position-independent code) precompiles its own set.
 function(ranav_use_pch target)
   if(NOT TARGET ranav_pch)
     return()
   endif()
-  if(ARGN)
-    target_precompile_headers(${target} PRIVATE ${RANAV_PCH_HEADERS} ${ARGN})
+  cmake_parse_arguments(P "OWN" "" "" ${ARGN})
+  if(P_OWN OR P_UNPARSED_ARGUMENTS)
+    target_precompile_headers(${target} PRIVATE ${RANAV_PCH_HEADERS} ${P_UNPARSED_ARGUMENTS})
   else()
     target_precompile_headers(${target} REUSE_FROM ranav_pch)
   endif()
@@ -94,8 +98,12 @@ endfunction()
 # One library per stage folder; a folder's .cpp files are globbed so that a
 # new file needs no edit here, except those of a folder inside it that is a
 # module of its own (declared first). A folder with headers only is an
-# INTERFACE library. Dependencies follow the data flow and must stay
-# acyclic; tests/layering checks that every #include follows them too.
+# INTERFACE library; OBJECT makes position-independent objects, for a
+# runtime module. Dependencies follow the data flow and must stay acyclic;
+# tests/layering checks that every #include follows them too. HEADERS: modules
+# whose headers (types, parameter tables) this one includes without linking
+# their code, which a runtime module holds (they count as DEPS for the
+# layering).
 function(ranav_glob_own out dir property)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${dir}/*.cpp)
   get_property(declared GLOBAL PROPERTY ${property})
@@ -110,18 +118,46 @@ function(ranav_glob_own out dir property)
 endfunction()
 
 function(ranav_module name dir)
-  cmake_parse_arguments(M "" "" "DEPS;PCH" ${ARGN})
+  cmake_parse_arguments(M "OBJECT" "" "DEPS;HEADERS;PCH" ${ARGN})
   ranav_glob_own(srcs ${dir} RANAV_MODULE_DIRS)
   if(srcs)
-    add_library(ranav_${name} STATIC ${srcs})
+    if(M_OBJECT)
+      add_library(ranav_${name} OBJECT ${srcs})
+      set_target_properties(ranav_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    else()
+      add_library(ranav_${name} STATIC ${srcs})
+      set_property(GLOBAL APPEND PROPERTY RANAV_STATIC_MODULES ranav_${name})
+    endif()
     target_include_directories(ranav_${name} PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR} ${RANAV_GENERATED_DIR})
     target_link_libraries(ranav_${name} PUBLIC ${M_DEPS})
-    ranav_use_pch(ranav_${name} ${M_PCH})
+    if(M_OBJECT)
+      ranav_use_pch(ranav_${name} OWN ${M_PCH})
+    else()
+      ranav_use_pch(ranav_${name} ${M_PCH})
+    endif()
   else()
     add_library(ranav_${name} INTERFACE)
     target_include_directories(ranav_${name} INTERFACE ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR} ${RANAV_GENERATED_DIR})
     target_link_libraries(ranav_${name} INTERFACE ${M_DEPS})
   endif()
+endfunction()
+
+# A runtime module (src/app/runtime_module.hpp): lib<name>.so beside
+# build/ranav, opened by ranav when a command first needs it, so that the
+# libraries it links (libtorch; OpenCV and OSMesa: 0.6 s and 200 MB at
+# start-up) are not loaded by the commands that never use them. It holds the
+# OBJECTS of the given OBJECT modules and links LIBS; ranav's own symbols
+# come from the executable (ENABLE_EXPORTS), so they exist once per process.
+function(ranav_runtime_module name)
+  cmake_parse_arguments(M "" "" "OBJECTS;LIBS" ${ARGN})
+  add_library(${name} MODULE)
+  foreach(o IN LISTS M_OBJECTS)
+    target_sources(${name} PRIVATE $<FILTER:$<TARGET_OBJECTS:${o}>,EXCLUDE,${RANAV_EXECUTABLE_OBJECTS}>)
+  endforeach()
+  target_link_libraries(${name} PRIVATE ${M_LIBS})
+  set_target_properties(${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
+                        INSTALL_RPATH_USE_LINK_PATH ON)
+  add_dependencies(ranav ${name})
 endfunction()
 
 ranav_module(common      src/common      DEPS Eigen3::Eigen nlohmann_json::nlohmann_json)
@@ -138,7 +174,7 @@ ranav_module(control     src/control     DEPS ranav_trajectory)
 ranav_module(metrics     src/metrics     DEPS ranav_common)
 ranav_module(search      src/search      DEPS ranav_common ranav_risk)
 ranav_module(planning    src/planning    DEPS ranav_sensing ranav_perception ranav_risk ranav_trajectory ranav_search)
-ranav_module(pathbench   src/pathbench   DEPS ranav_search ranav_risk ${OpenCV_LIBS} Threads::Threads)
+ranav_module(pathbench   src/pathbench   DEPS ranav_search ranav_risk Threads::Threads)
 # baselines/: the closed-loop methods compared against RA-Nav.
 ranav_module(grid_planner baselines/grid_planner DEPS ranav_planning ranav_search)
 ranav_module(astar       baselines/astar DEPS ranav_grid_planner)
@@ -148,20 +184,42 @@ ranav_module(ego         baselines/ego   DEPS ranav_planning)
 ranav_module(plugin      src/plugin      DEPS ranav_planning ranav_trajectory ${CMAKE_DL_LIBS})
 ranav_module(sim         src/sim         DEPS ranav_world ranav_sensing ranav_planning ranav_control ranav_metrics
                                               ranav_straight ranav_ego ranav_astar ranav_dstar ranav_plugin Threads::Threads)
-ranav_module(render      render          DEPS ranav_sim ${OpenCV_LIBS} PkgConfig::OSMESA)
+# render/ (OpenCV, OSMesa) and src/completion/ (libtorch) are built as
+# position-independent objects for the runtime modules ranav_figures and
+# ranav_network below, not linked into ranav.
+ranav_module(render      render OBJECT DEPS ranav_sim ${OpenCV_LIBS} PkgConfig::OSMESA)
 # The SSC data side (procedural scenes, ground truth, dataset files) reads
 # the world; the network beside it does not.
 ranav_module(completion_data src/completion/data DEPS ranav_world ranav_sensing ranav_perception ranav_metrics)
-ranav_module(completion  src/completion  DEPS ranav_perception PCH <torch/torch.h>)
+ranav_module(completion  src/completion OBJECT DEPS ranav_perception PCH <torch/torch.h>)
 # Private: torch's headers and flags stay inside src/completion (its public
 # header ssc_model.hpp has no torch), so nothing else recompiles with them.
 target_link_libraries(ranav_completion PRIVATE torch)
+# The commands of the runtime modules (src/app/figures, src/app/network),
+# declared before app so that its glob leaves them out.
+ranav_module(app_figures src/app/figures OBJECT DEPS ranav_app ranav_render PCH <CLI/CLI.hpp>)
+ranav_module(app_network src/app/network OBJECT DEPS ranav_app ranav_completion PCH <CLI/CLI.hpp>)
 # CLI11 is header-only and, with nlohmann/json, dominates the app's compile time.
-ranav_module(app         src/app         DEPS ranav_sim ranav_render ranav_metrics ranav_pathbench ranav_completion
-                                              ranav_completion_data CLI11::CLI11 PCH <CLI/CLI.hpp>)
+ranav_module(app         src/app         DEPS ranav_sim ranav_metrics ranav_pathbench ranav_completion_data
+                                              CLI11::CLI11 HEADERS ranav_render ranav_completion PCH <CLI/CLI.hpp>)
+# The parameter tables of render/ and src/completion/ (`ranav params` prints
+# them) use neither OpenCV nor torch: ranav holds them, and the modules use
+# ranav's copy.
+set(RANAV_EXECUTABLE_OBJECTS "/(render_params|lmscnet_params)\\.cpp\\.o$")
+target_sources(ranav_app PRIVATE $<FILTER:$<TARGET_OBJECTS:ranav_render>,INCLUDE,${RANAV_EXECUTABLE_OBJECTS}>
+                                 $<FILTER:$<TARGET_OBJECTS:ranav_completion>,INCLUDE,${RANAV_EXECUTABLE_OBJECTS}>)
 
 add_executable(ranav src/main.cpp)
-target_link_libraries(ranav PRIVATE ranav_app)
+target_link_libraries(ranav PRIVATE ranav_app ${CMAKE_DL_LIBS})
+# The runtime modules call into ranav's own libraries, which ranav exports
+# (ENABLE_EXPORTS); whole archives, so that a function only a module calls
+# is there too (a module that still lacks one fails to load, naming it).
+get_property(ranav_static_modules GLOBAL PROPERTY RANAV_STATIC_MODULES)
+string(REPLACE ";" "," ranav_static_modules "${ranav_static_modules}")
+set_target_properties(ranav PROPERTIES ENABLE_EXPORTS ON
+                      LINK_LIBRARY_OVERRIDE "WHOLE_ARCHIVE,${ranav_static_modules}")
+ranav_runtime_module(ranav_figures OBJECTS ranav_render ranav_app_figures LIBS ${OpenCV_LIBS} PkgConfig::OSMESA)
+ranav_runtime_module(ranav_network OBJECTS ranav_completion ranav_app_network LIBS torch)
 
 # ---- out-of-tree planners: the ABI header as a CMake package -------------------
 # `cmake --install build --prefix P` installs ranav, the header and
@@ -178,6 +236,7 @@ set_target_properties(straight_plugin PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAK
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS ranav RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS ranav_figures ranav_network LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/ranav)
 install(TARGETS ranav_planner_abi EXPORT ranavTargets)
 install(FILES src/plugin/ranav_planner.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ranav)
 install(FILES src/plugin/exec_protocol.schema.json src/plugin/python/ranav_planner.py
@@ -252,7 +311,7 @@ if(RANAV_BUILD_TESTS)
   ranav_tests(render      tests/render      DEPS ranav_render)
   ranav_tests(completion_data tests/completion/data DEPS ranav_completion_data ranav_sim)
   ranav_tests(completion  tests/completion  NO_PCH DEPS ranav_completion ranav_sim torch)
-  ranav_tests(app         tests/app         DEPS ranav_app)
+  ranav_tests(app         tests/app         DEPS ranav_app ranav_render)
   ranav_tests(plugin      tests/plugin      DEPS ranav_plugin ranav_sim)
   # Plugins and planner programs that misbehave on purpose, for tests/plugin.
   foreach(bad wrong_abi_plugin no_entry_plugin crash_plugin)

@@ -5,35 +5,19 @@
 #include <string>
 #include <vector>
 
+#include "app/module_commands.hpp"
 #include "app/trial_args.hpp"
 #include "common/error.hpp"
 #include "common/params.hpp"
 
 namespace ranav {
 
-int run_cli(int argc, char** argv) {
+int run_commands(int argc, char** argv, const std::vector<CommandRegistrar>& registrars) {
   set_command_line(argc, argv);
   CLI::App app{"ranav: deterministic batch simulator and benchmark for RA-Nav (risk-aware navigation)"};
   app.require_subcommand(1);
   int exit_code = 0;
-  register_validate(app, exit_code);
-  register_run(app, exit_code);
-  register_bench(app, exit_code);
-  register_plantime(app, exit_code);
-  register_planners(app, exit_code);
-  register_params(app, exit_code);
-  register_path(app, exit_code);
-  register_sweep(app, exit_code);
-  register_merge(app, exit_code);
-  register_regress(app, exit_code);
-  register_pathbench(app, exit_code);
-  register_render(app, exit_code);
-  register_dataset(app, exit_code);
-  register_train(app, exit_code);
-  register_eval_ssc(app, exit_code);
-  register_perceive(app, exit_code);
-  register_reproduce(app, exit_code);
-  register_crowdbench(app, exit_code);
+  for (const CommandRegistrar& r : registrars) r(app, exit_code);
   if (argc > 1 && argv[1][0] != '-') {
     std::vector<std::string> names;
     for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());
@@ -59,6 +43,15 @@ int run_cli(int argc, char** argv) {
     return 3;
   }
   return exit_code;
+}
+
+int run_cli(int argc, char** argv) {
+  const auto stub = [argc, argv](const char* name) { return module_command_stub(name, argc, argv); };
+  return run_commands(argc, argv,
+                      {register_validate, register_run, register_bench, register_plantime, register_planners,
+                       register_params, register_path, register_sweep, register_merge, register_regress,
+                       register_pathbench, stub("render"), register_dataset, stub("train"), stub("eval-ssc"),
+                       stub("perceive"), register_reproduce, register_crowdbench});
 }
 
 }  // namespace ranav

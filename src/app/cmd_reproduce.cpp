@@ -19,15 +19,12 @@
 
 #include "app/batch.hpp"
 #include "app/cli.hpp"
+#include "app/figures_module.hpp"
 #include "app/paper_report.hpp"
 #include "app/pathbench_output.hpp"
 #include "app/trial_args.hpp"
 #include "common/file_io.hpp"
 #include "perception/scene_completer.hpp"
-#include "render/charts.hpp"
-#include "render/paper_figures.hpp"
-#include "render/path_figures.hpp"
-#include "render/results_folder.hpp"
 
 namespace ranav {
 namespace {
@@ -97,8 +94,6 @@ ReportBatch run_report_batch(const std::vector<std::string>& scenarios, const st
   return b;
 }
 
-void write_png(const std::string& path, const cv::Mat& img) { write_file_atomic(path, encode_png(img)); }
-
 double peak_rss_mb() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
@@ -165,13 +160,12 @@ int reproduce(const ReproduceArgs& args) {
   rep.stages.push_back({"label noise", stage.lap()});
 
   std::cerr << "reproduce: figures\n";
-  const RenderParams render;
-  write_png(args.out + "/figures/success_rates.png", chart_success_rates(rep.closed_loop.rows, render));
+  const FigureWriter& figures = figure_writer();
+  figures.success_rates(rep.closed_loop.rows, args.out + "/figures/success_rates.png");
   rep.figures.push_back({"figures/success_rates.png",
                          "Success rate per scene and planner with Wilson 95 % whiskers (closed_loop/)"});
   // The paper's trajectory figures: ranav and ego on the same trial of each scene.
-  for (const PaperFigures& f :
-       write_all_paper_figures(read_results_folder(args.out + "/closed_loop"), args.out + "/figures", render)) {
+  for (const PaperFigures& f : figures.paper_figures(args.out + "/closed_loop", args.out + "/figures")) {
     std::string outcomes;
     for (const auto& p : f.planners)
       outcomes += (outcomes.empty() ? "" : ", ") + p.planner + " " + to_string(p.outcome);

@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <iostream>
 
-#include "render/failure_renders.hpp"
+#include "app/figures_module.hpp"
 
 namespace ranav {
 
@@ -18,7 +18,7 @@ int render_failures_if_asked(const RenderFailuresOption& opt, const std::string&
   if (!opt.option || opt.option->count() == 0) return 0;
   const std::string dir = opt.dir.empty() ? (std::filesystem::path(out_dir) / "failures").string() : opt.dir;
   try {
-    const FailureRenders r = render_failures(read_results_folder(out_dir), dir, RenderParams());
+    const FailureRenders r = figure_writer().render_failures(out_dir, dir);
     std::cout << r.files.size() << " failed trials rendered into " << dir << "/ (" << static_cast<long>(r.ms)
               << " ms)\n";
     for (const auto& k : r.skipped) std::cout << "  " << k << " crashed: not re-simulated\n";

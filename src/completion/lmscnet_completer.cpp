@@ -2,7 +2,6 @@
 
 #include "common/params.hpp"
 #include "completion/ssc_model.hpp"
-#include "perception/scene_completer.hpp"
 
 namespace ranav::completion {
 namespace {
@@ -43,11 +42,13 @@ class LmscnetCompleter : public SceneCompleter {
 
 }  // namespace
 
+std::shared_ptr<const SceneCompleter> load_lmscnet_completer(const std::string& path) {
+  return std::make_shared<LmscnetCompleter>(SscModel::load(path), path);
+}
+
 void install_lmscnet_completer() {
   set_torch_threads(1);
-  set_scene_completer_loader([](const std::string& path) -> std::shared_ptr<const SceneCompleter> {
-    return std::make_shared<LmscnetCompleter>(SscModel::load(path), path);
-  });
+  set_scene_completer_loader(load_lmscnet_completer);
 }
 
 }  // namespace ranav::completion

@@ -18,16 +18,22 @@ struct CliResult {
   std::string output;  // stdout and stderr together
 };
 
-/// Runs `ranav <args>` from the source tree, or from the folder `cwd`.
-inline CliResult run_ranav(const std::string& args, const std::string& cwd = RANAV_SOURCE_DIR) {
+/// Runs the shell command `command` (a program and its arguments, which may
+/// start with variable assignments) from the source tree, or from `cwd`.
+inline CliResult run_command(const std::string& command, const std::string& cwd = RANAV_SOURCE_DIR) {
   namespace fs = std::filesystem;
   const fs::path log = fs::temp_directory_path() / ("ranav_cli_output_" + std::to_string(::getpid()) + ".txt");
-  const std::string cmd = "cd " + cwd + " && " + RANAV_BINARY + " " + args + " > " + log.string() + " 2>&1";
+  const std::string cmd = "cd " + cwd + " && " + command + " > " + log.string() + " 2>&1";
   const int status = std::system(cmd.c_str());
   std::ifstream in(log);
   std::stringstream ss;
   ss << in.rdbuf();
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ss.str()};
+}
+
+/// Runs `ranav <args>` from the source tree, or from the folder `cwd`.
+inline CliResult run_ranav(const std::string& args, const std::string& cwd = RANAV_SOURCE_DIR) {
+  return run_command(std::string(RANAV_BINARY) + " " + args, cwd);
 }
 
 /// An empty folder under the temporary directory.

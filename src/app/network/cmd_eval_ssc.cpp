@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "app/cli.hpp"
+#include "app/module_commands.hpp"
 #include "common/error.hpp"
 #include "common/file_io.hpp"
 #include "completion/data/raw_baseline.hpp"
@@ -98,8 +99,7 @@ void register_eval_ssc(CLI::App& app, int& exit_code) {
     int batch = 1;
   };
   auto args = std::make_shared<Args>();
-  CLI::App* cmd = app.add_subcommand(
-      "eval-ssc", "Evaluate semantic scene completion models (and the raw scan) on an SSC dataset: ssc.csv, ssc.md");
+  CLI::App* cmd = app.add_subcommand("eval-ssc", module_command("eval-ssc").description);
   cmd->add_option("--model", args->models, "Model file written by `ranav train` (repeatable)");
   cmd->add_option("--data", args->data, "Held-out dataset folder written by `ranav dataset`")->required();
   cmd->add_option("--out", args->out, "Output folder")->capture_default_str();

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "app/cli.hpp"
+#include "app/module_commands.hpp"
 #include "app/trial_args.hpp"
 #include "common/error.hpp"
 #include "completion/data/ssc_dataset.hpp"
@@ -23,7 +24,7 @@ void register_train(CLI::App& app, int& exit_code) {
     std::vector<std::string> sets;
   };
   auto args = std::make_shared<Args>();
-  CLI::App* cmd = app.add_subcommand("train", "Train the semantic scene completion network (LMSCNet) on an SSC dataset");
+  CLI::App* cmd = app.add_subcommand("train", module_command("train").description);
   cmd->add_option("--data", args->data, "Dataset folder written by `ranav dataset`")->required();
   cmd->add_option("--out", args->out, "Model file to write (e.g. results/models/lmscnet.pt)")->required();
   cmd->add_option("--epochs", args->epochs, "Passes over the data (default: train.epochs)")->check(CLI::PositiveNumber);

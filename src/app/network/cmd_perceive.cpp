@@ -18,6 +18,8 @@
 #include <memory>
 
 #include "app/cli.hpp"
+#include "app/figures_module.hpp"
+#include "app/module_commands.hpp"
 #include "app/trial_args.hpp"
 #include "common/error.hpp"
 #include "common/file_io.hpp"
@@ -26,8 +28,6 @@
 #include "perception/ssc/cloud_frame.hpp"
 #include "perception/ssc/column_objects.hpp"
 #include "planning/planner_belief.hpp"
-#include "render/path_figures.hpp"
-#include "render/ssc_figures.hpp"
 #include "risk/risk_grid_map.hpp"
 #include "common/thread_cpu_clock.hpp"
 
@@ -53,9 +53,7 @@ void register_perceive(CLI::App& app, int& exit_code) {
     std::vector<std::string> sets;
   };
   auto args = std::make_shared<Args>();
-  CLI::App* cmd = app.add_subcommand(
-      "perceive", "Complete a recorded point cloud (KITTI .bin or PCD) with a trained SSC model and draw its semantic "
-                  "grid and risk map (the paper's real-world test)");
+  CLI::App* cmd = app.add_subcommand("perceive", module_command("perceive").description);
   cmd->add_option("cloud", args->cloud, "Point cloud in the sensor frame (x forward, y left, z up, m): .bin or .pcd")
       ->required();
   cmd->add_option("--model", args->model, "Model file written by `ranav train`")->capture_default_str();
@@ -115,16 +113,16 @@ void register_perceive(CLI::App& app, int& exit_code) {
     double risk_max = 0.0;
     for (const RiskSample& s : risk.samples().data()) risk_max = std::max(risk_max, s.risk);
 
-    const std::string name = std::filesystem::path(args->cloud).filename().string();
-    const ColumnFigureStyle style;
     ensure_directory(out);
-    write_file_atomic(out + "/semantic.png",
-                      encode_png(draw_semantic_top_view(completed, grid, name + " | " + model.method(), style)));
-    write_file_atomic(out + "/input.png",
-                      encode_png(draw_occupancy_top_view(frame.input, grid, name + " | voxelised input", style)));
-    write_file_atomic(out + "/risk.png", encode_png(draw_risk_heatmap(risk, centre - half, centre + half,
-                                                                     grid.nx * style.cell_px,
-                                                                     name + " | risk of the completed grid")));
+    PerceiveFigures figures{std::filesystem::path(args->cloud).filename().string(),
+                            model.method(),
+                            grid,
+                            frame.input,
+                            completed,
+                            &risk,
+                            centre - half,
+                            centre + half};
+    figure_writer().perceive_figures(figures, out);
     size_t in_grid = 0;
     for (uint8_t v : frame.input) in_grid += v;
     const nlohmann::json summary = {

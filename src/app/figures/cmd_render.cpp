@@ -12,6 +12,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "app/cli.hpp"
+#include "app/module_commands.hpp"
 #include "common/error.hpp"
 #include "common/file_io.hpp"
 #include "metrics/summary.hpp"
@@ -191,7 +192,7 @@ void render_paper_figures(const ResultsFolder& folder, const std::string& out, c
 
 void register_render(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<RenderArgs>();
-  CLI::App* cmd = app.add_subcommand("render", "Pictures of a results folder: top-down, 3-D, video, charts");
+  CLI::App* cmd = app.add_subcommand("render", module_command("render").description);
   cmd->add_option("results", args->dir, "Results folder (provenance.json, trials.jsonl)")->required();
   cmd->add_option("--trial", args->trials, "SCENARIO:PLANNER:INDEX (repeatable)");
   cmd->add_flag("--top", args->top, "Top-down PNGs: the whole trial and one frame (default)");
