@@ -1,4 +1,4 @@
-// The open list every grid search here uses (A*, R-A*, D* Lite): a binary
+// The open list every grid search here uses (A*, R-A*, D* Lite): a 4-ary
 // heap of entries keyed by (k1, k2, index) that pops the smallest key first,
 // in lexicographic order, with the cell index as the last tie-break, so that
 // the pop order, and with it every path, is a function of the keys alone
@@ -47,7 +47,11 @@ inline OpenEntry<uint64_t> best_first_entry(double f, double g, uint32_t index) 
 /// the others are stale.
 inline bool carries_g(const OpenEntry<uint64_t>& e, double g) { return e.k2 == ~order_bits(g); }
 
-/// A binary heap of OpenEntry<Key> in PopsLater order.
+/// A 4-ary heap of OpenEntry<Key> in PopsLater order: half the depth of a
+/// binary heap, so a pop (most of a search's open-list time) moves an entry
+/// half as many levels, and a node's four children lie side by side in
+/// memory. The order compares every field of an entry, so two entries that
+/// tie are the same entry: the pop order is that of any other heap.
 template <class Key>
 class OpenList {
  public:
@@ -56,20 +60,45 @@ class OpenList {
   bool empty() const { return heap_.empty(); }
   void clear() { heap_.clear(); }
   void push(const Entry& e) {
+    size_t i = heap_.size();
     heap_.push_back(e);
-    std::push_heap(heap_.begin(), heap_.end(), PopsLater{});
+    while (i > 0) {
+      const size_t parent = (i - 1) / kArity;
+      if (!pops_before(e, heap_[parent])) break;
+      heap_[i] = heap_[parent];
+      i = parent;
+    }
+    heap_[i] = e;
   }
   /// The entry that pops next (the list must not be empty).
   const Entry& top() const { return heap_.front(); }
   /// Removes and returns the top entry (the list must not be empty).
   Entry pop() {
-    std::pop_heap(heap_.begin(), heap_.end(), PopsLater{});
-    const Entry e = heap_.back();
+    const Entry first = heap_.front();
+    const Entry last = heap_.back();
     heap_.pop_back();
-    return e;
+    const size_t n = heap_.size();
+    if (n == 0) return first;
+    // Sift `last` down from the root along the children that pop first.
+    size_t i = 0;
+    for (;;) {
+      const size_t child = kArity * i + 1;
+      if (child >= n) break;
+      size_t best = child;
+      const size_t end = std::min(child + kArity, n);
+      for (size_t c = child + 1; c < end; ++c)
+        if (pops_before(heap_[c], heap_[best])) best = c;
+      if (!pops_before(heap_[best], last)) break;
+      heap_[i] = heap_[best];
+      i = best;
+    }
+    heap_[i] = last;
+    return first;
   }
 
  private:
+  static constexpr size_t kArity = 4;
+  static bool pops_before(const Entry& a, const Entry& b) { return PopsLater{}(b, a); }
   std::vector<Entry> heap_;
 };
 

@@ -48,6 +48,30 @@ TEST_CASE("the open list pops in (k1, k2, index) order, whatever the order of th
   }
 }
 
+TEST_CASE("pushes between pops, as a search makes them, pop as a sorted set would", "[search]") {
+  RandomStream rng(23);
+  const auto less = [](const OpenEntry<uint64_t>& a, const OpenEntry<uint64_t>& b) {
+    return std::tie(a.k1, a.k2, a.index) < std::tie(b.k1, b.k2, b.index);
+  };
+  std::vector<OpenEntry<uint64_t>> reference;  // kept sorted
+  OpenList<uint64_t> open;
+  for (int step = 0; step < 3000; ++step) {
+    // Mostly pushes early, mostly pops late, duplicates included: every heap depth and every child count.
+    if (reference.empty() || rng.index(3000) > static_cast<uint64_t>(step)) {
+      const OpenEntry<uint64_t> e{rng.index(40), rng.index(4), static_cast<uint32_t>(rng.index(30))};
+      open.push(e);
+      reference.insert(std::upper_bound(reference.begin(), reference.end(), e, less), e);
+    } else {
+      const OpenEntry<uint64_t> e = open.pop();
+      INFO("step " << step);
+      REQUIRE_FALSE(less(e, reference.front()));
+      REQUIRE_FALSE(less(reference.front(), e));
+      reference.erase(reference.begin());
+    }
+    REQUIRE(open.empty() == reference.empty());
+  }
+}
+
 TEST_CASE("best-first keys: smallest f first, then the largest g, then the smallest cell", "[search]") {
   OpenList<uint64_t> open;
   open.push(best_first_entry(3.0, 1.0, 7));
