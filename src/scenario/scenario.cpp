@@ -36,6 +36,8 @@ void TrialSpec::describe(ParamTable& t) {
   t.add("timeout_s", timeout_s, "simulated seconds before a trial is a timeout", 0.1, 100000);
   t.add("goal_tolerance", goal_tolerance, "success radius around the goal (m)", 0.01, 100);
   t.add("max_steps", max_steps, "steps after which a trial still flying ends as an error", 1, 100000000);
+  t.add("lateral_dead_band", lateral_dead_band,
+        "lateral speed (m/s) below which the record's lateral_reversals_per_10m sees no direction", 0, 100);
 }
 
 }  // namespace ranav

@@ -103,6 +103,11 @@ struct TrialSpec {
   /// `error` (the harness stopped it early; its result is unknown), so that a
   /// file asking for timeout_s / step_s = 10^9 steps cannot run for days.
   int max_steps = 1000000;
+  /// Lateral speed (m/s, across the start-goal line) inside which the
+  /// record's lateral reversals see no direction: a reversal is a change of
+  /// sign between speeds outside it. 5 % of the paper scenes' v_max, so
+  /// that the tracking controller's settling is not counted as a slalom.
+  double lateral_dead_band = 0.1;
   void describe(ParamTable& t);
 };
 
@@ -149,6 +154,9 @@ struct Scenario {
   std::vector<Group> groups;
   SocialForceParams social_force;  // the top-level block: defaults of every social-force person
   nlohmann::json planner = nlohmann::json::object();  // planner.<name>.<key> overrides
+  /// How `ranav generate` made the scene (docs/suite.md), as written; null in
+  /// hand-made scenes. Read by reports, never by the simulation.
+  nlohmann::json generator;
   nlohmann::json source;  // the resolved JSON document (after --set), for provenance
 };
 

@@ -8,6 +8,7 @@
 
 #include "common/params.hpp"
 #include "common/resource_limits.hpp"
+#include "scenario/generator_block.hpp"
 #include "scenario/randomize.hpp"
 
 namespace ranav {
@@ -257,6 +258,7 @@ std::vector<SchemaError> check_scenario_semantics(const Scenario& s) {
   std::map<std::string, size_t> seen;
   for (size_t i = 0; i < s.randomize.size(); ++i) check_randomization(s, i, out, seen, index);
   check_groups(s, index, out);
+  check_generator_block(s, out);
   return out;
 }
 

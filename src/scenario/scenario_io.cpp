@@ -291,6 +291,7 @@ Scenario scenario_from_json(const json& doc, std::vector<std::string>& errors) {
   if (auto gs = doc.find("groups"); gs != doc.end())
     for (const auto& j : *gs) s.groups.push_back(group_from(j));
   if (auto p = doc.find("planner"); p != doc.end()) s.planner = *p;
+  if (auto g = doc.find("generator"); g != doc.end()) s.generator = *g;
   return s;
 }
 
