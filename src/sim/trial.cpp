@@ -12,6 +12,7 @@
 #include "common/error.hpp"
 #include "common/rng.hpp"
 #include "control/point_mass.hpp"
+#include "metrics/flight_quality.hpp"
 #include "scenario/randomize.hpp"
 #include "sensing/lidar2d.hpp"
 #include "sensing/lidar3d.hpp"
@@ -73,7 +74,8 @@ class TrialRun {
         trial_(trial),
         controller_(opt.loop.controller),
         observer_(observer),
-        rec_(rec) {
+        rec_(rec),
+        quality_(drawn.robot.start, drawn.robot.goal, drawn.step_s, drawn.trials.lateral_dead_band) {
     limits_.radius = drawn.robot.radius;
     limits_.v_max = drawn.robot.v_max;
     limits_.a_max = drawn.robot.a_max;
@@ -119,6 +121,7 @@ class TrialRun {
   PerceptionMeasure perception_measure_;
   double measured_scan_t_ = -1.0;
   bool ended_ = false;
+  FlightQuality quality_;  // how it flew, from the executed velocities
 };
 
 /// Timing samples as stored in the record: at 0.1 us, finer than the
@@ -301,6 +304,7 @@ void TrialRun::fly() {
     path_length_ += (p - st.p).norm();
     min_clearance_ = std::min(min_clearance_, world_.clearance());
     hash_.add(p, world_.robot_velocity());
+    quality_.add_velocity(world_.robot_velocity());
   }
 }
 
@@ -314,6 +318,9 @@ void TrialRun::summarise() {
   rec_.trajectory_hash = hash_.hex();
   rec_.plan_ms_samples = stored_samples(plan_ms_);
   if (planner_->perception()) rec_.extra["perception"] = perception_measure_.summary().to_json();
+  const nlohmann::json flew =
+      quality_.to_json(path_length_, rec_.flight_s, s_.robot.v_max, s_.robot.a_max, s_.trials.goal_tolerance);
+  for (auto it = flew.begin(); it != flew.end(); ++it) rec_.extra[it.key()] = it.value();
   if (!plan_ms_.empty()) {
     rec_.plan_ms_mean = std::accumulate(plan_ms_.begin(), plan_ms_.end(), 0.0) / static_cast<double>(plan_ms_.size());
     rec_.plan_ms_p50 = percentile(plan_ms_, 50);
