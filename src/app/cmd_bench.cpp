@@ -16,7 +16,7 @@ void register_bench(CLI::App& app, int& exit_code) {
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("bench", "Run every scenario x planner pair into one results folder");
-  cmd->add_option("--scenarios", args->scenarios, "Comma-separated scenario files")->required();
+  cmd->add_option("--scenarios", args->scenarios, "Comma-separated scenario files or folders (a folder: its *.json files in name order)")->required();
   cmd->add_option("--planners", args->planners,
                   "Comma-separated planner names; plugin:PATH[:NAME] and exec:COMMAND too (docs/plugins.md)")
       ->required();

@@ -1,6 +1,8 @@
 #include "app/trial_args.hpp"
 
+#include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <set>
 
@@ -77,9 +79,29 @@ void add_trial_options(CLI::App* cmd, TrialArgs& args, const std::string& defaul
       ->capture_default_str();
 }
 
-std::vector<ScenarioVariant> load_variants(const std::vector<std::string>& paths,
+std::vector<std::string> expand_scenario_paths(const std::vector<std::string>& paths) {
+  std::vector<std::string> out;
+  for (const auto& path : paths) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(path, ec)) {
+      out.push_back(path);
+      continue;
+    }
+    std::vector<std::string> files;
+    for (const auto& e : std::filesystem::directory_iterator(path, ec))
+      if (e.is_regular_file(ec) && e.path().extension() == ".json") files.push_back(e.path().string());
+    if (ec) throw InputError(path + ": cannot list the folder: " + ec.message());
+    if (files.empty()) throw InputError(path + ": a folder without scenario files (*.json)");
+    std::sort(files.begin(), files.end());
+    out.insert(out.end(), files.begin(), files.end());
+  }
+  return out;
+}
+
+std::vector<ScenarioVariant> load_variants(const std::vector<std::string>& given,
                                            const std::vector<std::string>& sets,
                                            const std::vector<nlohmann::json>& param_sets) {
+  const std::vector<std::string> paths = expand_scenario_paths(given);
   if (paths.empty()) throw InputError("no scenario given");
   const std::vector<nlohmann::json> psets =
       param_sets.empty() ? std::vector<nlohmann::json>{nlohmann::json::object()} : param_sets;

@@ -29,6 +29,10 @@ struct TrialArgs {
 /// --child-mem-mb and --child-cpu-s to `cmd`.
 void add_trial_options(CLI::App* cmd, TrialArgs& args, const std::string& default_out);
 
+/// Each path as given, or for a folder its *.json files in name order.
+/// Throws InputError for a folder without any.
+std::vector<std::string> expand_scenario_paths(const std::vector<std::string>& paths);
+
 /// Loads and validates every scenario once per parameter set (the --set
 /// overrides first, then the set's values). An empty `param_sets` means one
 /// variant per scenario with no swept parameters.
