@@ -184,6 +184,7 @@ ranav_module(ego         baselines/ego   DEPS ranav_planning)
 ranav_module(plugin      src/plugin      DEPS ranav_planning ranav_trajectory ${CMAKE_DL_LIBS})
 ranav_module(sim         src/sim         DEPS ranav_world ranav_sensing ranav_planning ranav_control ranav_metrics
                                               ranav_straight ranav_ego ranav_astar ranav_dstar ranav_plugin Threads::Threads)
+ranav_module(suite       src/suite       DEPS ranav_world ranav_metrics ranav_search)
 # render/ (OpenCV, OSMesa) and src/completion/ (libtorch) are built as
 # position-independent objects for the runtime modules ranav_figures and
 # ranav_network below, not linked into ranav.
@@ -200,7 +201,7 @@ target_link_libraries(ranav_completion PRIVATE torch)
 ranav_module(app_figures src/app/figures OBJECT DEPS ranav_app ranav_render PCH <CLI/CLI.hpp>)
 ranav_module(app_network src/app/network OBJECT DEPS ranav_app ranav_completion PCH <CLI/CLI.hpp>)
 # CLI11 is header-only and, with nlohmann/json, dominates the app's compile time.
-ranav_module(app         src/app         DEPS ranav_sim ranav_metrics ranav_pathbench ranav_completion_data
+ranav_module(app         src/app         DEPS ranav_sim ranav_metrics ranav_pathbench ranav_completion_data ranav_suite
                                               CLI11::CLI11 HEADERS ranav_render ranav_completion PCH <CLI/CLI.hpp>)
 # The parameter tables of render/ and src/completion/ (`ranav params` prints
 # them) use neither OpenCV nor torch: ranav holds them, and the modules use
@@ -309,6 +310,7 @@ if(RANAV_BUILD_TESTS)
   ranav_tests(ego         tests/baselines/ego DEPS ranav_ego ranav_sim)
   ranav_tests(sim         tests/sim         DEPS ranav_sim)
   ranav_tests(render      tests/render      DEPS ranav_render)
+  ranav_tests(suite       tests/suite       DEPS ranav_suite ranav_sim)
   ranav_tests(completion_data tests/completion/data DEPS ranav_completion_data ranav_sim)
   ranav_tests(completion  tests/completion  NO_PCH DEPS ranav_completion ranav_sim torch)
   ranav_tests(app         tests/app         DEPS ranav_app ranav_render)

@@ -41,5 +41,6 @@ void register_render(CLI::App& app, int& exit_code);
 void register_train(CLI::App& app, int& exit_code);
 void register_eval_ssc(CLI::App& app, int& exit_code);
 void register_perceive(CLI::App& app, int& exit_code);
+void register_generate(CLI::App& app, int& exit_code);
 
 }  // namespace ranav
