@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <opencv2/imgproc.hpp>
 #include <set>
 
+#include "common/format.hpp"
 #include "render/palette.hpp"
 
 namespace ranav {
@@ -17,12 +17,6 @@ constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 const cv::Scalar kBlack(0, 0, 0), kWhite(255, 255, 255), kAxis(60, 60, 60), kGrid(225, 225, 225);
 /// Plot area insets (px): left for the y labels, bottom for the x labels.
 constexpr int kLeft = 70, kRight = 20, kTop = 45, kBottom = 110;
-
-std::string fmt(const char* f, double v) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
 
 void text(cv::Mat& img, const std::string& s, cv::Point p, double scale = 0.45, const cv::Scalar& c = kBlack) {
   cv::putText(img, s, p, kFont, scale, c, 1, cv::LINE_AA);
@@ -53,6 +47,18 @@ void x_label(cv::Mat& img, const std::string& s, int x, int y, int slot) {
   if (h > 0) rot(cv::Rect(0, rot.rows - h, rot.cols, h)).copyTo(img(cv::Rect(x0, y + 4, rot.cols, h)));
 }
 
+/// The axes of a chart of rates from 0 to 1: grid lines every 0.1, labels
+/// every 0.2, in the box x0..x1, y0 (top)..y1 (bottom).
+void rate_axes(cv::Mat& img, int x0, int x1, int y0, int y1) {
+  for (int k = 0; k <= 10; ++k) {
+    const int y = y1 - (y1 - y0) * k / 10;
+    cv::line(img, cv::Point(x0, y), cv::Point(x1, y), k % 5 == 0 ? cv::Scalar(200, 200, 200) : kGrid, 1);
+    if (k % 2 == 0) text(img, fmt("%.1f", k / 10.0), cv::Point(x0 - 35, y + 5));
+  }
+  cv::line(img, cv::Point(x0, y0), cv::Point(x0, y1), kAxis, 1);
+  cv::line(img, cv::Point(x0, y1), cv::Point(x1, y1), kAxis, 1);
+}
+
 std::string row_label(const SummaryRow& r) {
   std::string s = r.scenario + "/" + r.planner;
   for (auto it = r.params.begin(); it != r.params.end(); ++it) s += " " + it.key() + "=" + it.value().dump();
@@ -72,13 +78,7 @@ cv::Mat chart_success_rates(const std::vector<SummaryRow>& rows, const RenderPar
   cv::Mat img(params.chart_height + bottom - kBottom, params.chart_width, CV_8UC3, kWhite);
   const int x0 = kLeft, x1 = img.cols - kRight, y0 = kTop, y1 = img.rows - bottom;
   text(img, "Success rate with Wilson 95 % interval", cv::Point(kLeft, 25), 0.6);
-  for (int k = 0; k <= 10; ++k) {
-    const int y = y1 - (y1 - y0) * k / 10;
-    cv::line(img, cv::Point(x0, y), cv::Point(x1, y), k % 5 == 0 ? cv::Scalar(200, 200, 200) : kGrid, 1);
-    if (k % 2 == 0) text(img, fmt("%.1f", k / 10.0), cv::Point(x0 - 35, y + 5));
-  }
-  cv::line(img, cv::Point(x0, y0), cv::Point(x0, y1), kAxis, 1);
-  cv::line(img, cv::Point(x0, y1), cv::Point(x1, y1), kAxis, 1);
+  rate_axes(img, x0, x1, y0, y1);
   if (rows.empty()) return img;
   std::map<std::string, size_t> planner_index;
   for (const auto& r : rows) planner_index.emplace(r.planner, planner_index.size());
@@ -209,6 +209,53 @@ cv::Mat chart_sweep_heatmap(const std::vector<SummaryRow>& rows, const std::stri
   }
   text(img, "1.0", cv::Point(x1 + 44, y0 + 5));
   text(img, "0.0", cv::Point(x1 + 44, y1));
+  return img;
+}
+
+cv::Mat chart_leaderboard(const Leaderboard& board, const RenderParams& params) {
+  // Groups of bars: overall, each family, each blind-flight band; one bar a planner.
+  std::vector<std::string> labels{"overall"};
+  for (const auto& f : board.families) labels.push_back(f);
+  for (const auto& b : board.bands) labels.push_back("band " + b);
+  const size_t n_planners = board.planners.size();
+  cv::Mat img(params.chart_height, std::max(params.chart_width, static_cast<int>(labels.size() * (n_planners * 14 + 20)) + kLeft + kRight),
+              CV_8UC3, kWhite);
+  const int x0 = kLeft, x1 = img.cols - kRight, y0 = kTop + 20, y1 = img.rows - kBottom;
+  text(img, "Success per planner with Wilson 95 % interval: overall, per family, per blind-flight band",
+       cv::Point(kLeft, 22), 0.55);
+  for (size_t i = 0; i < n_planners; ++i) {
+    const int lx = kLeft + static_cast<int>(i) * 130;
+    cv::rectangle(img, cv::Point(lx, 34), cv::Point(lx + 12, 46), planner_bgr(i), cv::FILLED);
+    text(img, board.planners[i].planner, cv::Point(lx + 16, 45), 0.42);
+  }
+  rate_axes(img, x0, x1, y0, y1);
+  if (n_planners == 0) return img;
+  auto y_of = [&](double v) { return static_cast<int>(std::lround(y1 - (y1 - y0) * std::clamp(v, 0.0, 1.0))); };
+  const double slot = static_cast<double>(x1 - x0) / labels.size();
+  const size_t families = board.families.size();
+  auto stats = [&](const PlannerBoard& pb, size_t g) -> const GroupStats& {
+    if (g == 0) return pb.overall;
+    return g <= families ? pb.family.at(board.families[g - 1]) : pb.band.at(board.bands[g - 1 - families]);
+  };
+  for (size_t g = 0; g < labels.size(); ++g) {
+    const double bar = slot * 0.8 / n_planners;
+    for (size_t i = 0; i < n_planners; ++i) {
+      const PlannerBoard& pb = board.planners[i];
+      const GroupStats& s = stats(pb, g);
+      if (s.trials == 0) continue;
+      const int left = static_cast<int>(std::lround(x0 + slot * g + slot * 0.1 + bar * i));
+      const int right = static_cast<int>(std::lround(left + bar * 0.85));
+      const int cx = (left + right) / 2;
+      cv::rectangle(img, cv::Point(left, y_of(static_cast<double>(s.success) / s.trials)), cv::Point(right, y1),
+                    planner_bgr(i), cv::FILLED);
+      const int lo = y_of(s.ci.low), hi = y_of(s.ci.high);
+      cv::line(img, cv::Point(cx, lo), cv::Point(cx, hi), kBlack, 1, cv::LINE_AA);
+      cv::line(img, cv::Point(cx - 2, lo), cv::Point(cx + 2, lo), kBlack, 1, cv::LINE_AA);
+      cv::line(img, cv::Point(cx - 2, hi), cv::Point(cx + 2, hi), kBlack, 1, cv::LINE_AA);
+    }
+    const int cx = static_cast<int>(std::lround(x0 + slot * (g + 0.5)));
+    x_label(img, labels[g] + " n=" + std::to_string(stats(board.planners[0], g).trials), cx, y1, static_cast<int>(slot));
+  }
   return img;
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "metrics/leaderboard.hpp"
 #include "metrics/summary.hpp"
 #include "metrics/trial_record.hpp"
 #include "render/render_params.hpp"
@@ -18,6 +19,10 @@ cv::Mat chart_success_rates(const std::vector<SummaryRow>& rows, const RenderPar
 /// Box plots of every planning call's CPU time per planner (pooled over
 /// scenarios), on a log axis: box p25-p75, line p50, whiskers p5-p95, dots max.
 cv::Mat chart_plan_times(const std::vector<TrialRecord>& records, const RenderParams& params);
+
+/// The leaderboard's success per planner, overall, per family and per
+/// blind-flight band, with Wilson whiskers.
+cv::Mat chart_leaderboard(const Leaderboard& board, const RenderParams& params);
 
 /// The swept keys of the rows (sorted).
 std::vector<std::string> swept_keys(const std::vector<SummaryRow>& rows);

@@ -51,7 +51,8 @@ int run_cli(int argc, char** argv) {
                       {register_validate, register_run, register_bench, register_plantime, register_planners,
                        register_params, register_path, register_sweep, register_merge, register_regress,
                        register_pathbench, stub("render"), register_dataset, stub("train"), stub("eval-ssc"),
-                       stub("perceive"), register_reproduce, register_crowdbench, register_generate});
+                       stub("perceive"), register_reproduce, register_crowdbench, register_generate,
+                       register_leaderboard, register_suite});
 }
 
 }  // namespace ranav

@@ -42,5 +42,7 @@ void register_train(CLI::App& app, int& exit_code);
 void register_eval_ssc(CLI::App& app, int& exit_code);
 void register_perceive(CLI::App& app, int& exit_code);
 void register_generate(CLI::App& app, int& exit_code);
+void register_leaderboard(CLI::App& app, int& exit_code);
+void register_suite(CLI::App& app, int& exit_code);
 
 }  // namespace ranav

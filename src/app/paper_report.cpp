@@ -2,22 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <set>
 #include <sstream>
 
 #include "app/paper_numbers.hpp"
+#include "common/format.hpp"
 #include "metrics/wilson.hpp"
 
 namespace ranav {
 namespace {
 
-std::string fmt(const char* format, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
 
 std::string pct(double fraction) { return fmt("%.1f", 100.0 * fraction); }
 
