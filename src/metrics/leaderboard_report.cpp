@@ -9,6 +9,13 @@ namespace ranav {
 
 namespace {
 
+/// What was hit; for a person also whether it had been standing (a building
+/// or the bounds never moved, so the flag says nothing about them).
+std::string collision_label(const CollisionCount& c) {
+  if (c.hit_class != "person") return c.hit_class;
+  return c.hit_class + (c.was_standing ? " (standing)" : " (moving)");
+}
+
 
 std::string rate_cell(const GroupStats& g) {
   if (g.trials == 0) return "-";
@@ -87,8 +94,7 @@ std::string leaderboard_markdown(const Leaderboard& b) {
   for (const auto& pb : b.planners) {
     std::string hits;
     for (const auto& c : pb.collisions)
-      hits += (hits.empty() ? "" : ", ") + c.hit_class + (c.was_standing ? " (standing)" : " (moving)") + " " +
-              std::to_string(c.count);
+      hits += (hits.empty() ? "" : ", ") + collision_label(c) + " " + std::to_string(c.count);
     md << "| `" << pb.planner << "` | " << (hits.empty() ? "none" : hits) << " | " << pb.timeouts << " | "
        << pb.failures << " | " << pb.errors << " | " << pb.crashes << " |\n";
   }
