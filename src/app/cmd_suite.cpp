@@ -11,6 +11,8 @@
 #include <map>
 #include <memory>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "app/cli.hpp"
 #include "app/leaderboard_files.hpp"
@@ -43,6 +45,31 @@ std::string trials_csv(const std::vector<TrialRecord>& records) {
         << num(r, "jerk_sq_integral") << "," << num(r, "lateral_reversals_per_10m") << "," << r.trajectory_hash
         << "\n";
   return csv.str();
+}
+
+/// `csv` without its timing columns (a name with "_ms", as in the records):
+/// the committed summary then changes only when an outcome or a path does.
+/// Splits at every comma: the suite's names and cells hold none.
+std::string without_timing_columns(const std::string& csv) {
+  std::istringstream in(csv);
+  std::ostringstream out;
+  std::vector<bool> keep;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::istringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    if (!line.empty() && line.back() == ',') cells.emplace_back();
+    if (keep.empty())
+      for (const auto& name : cells) keep.push_back(name.find("_ms") == std::string::npos);
+    bool first = true;
+    for (size_t i = 0; i < cells.size(); ++i) {
+      if (i < keep.size() && !keep[i]) continue;
+      out << (first ? "" : ",") << cells[i];
+      first = false;
+    }
+    out << "\n";
+  }
+  return out.str();
 }
 
 std::string load_average() {
@@ -99,7 +126,8 @@ void register_suite(CLI::App& app, int& exit_code) {
     }
     const ResultsFolder folder = read_results_folder(run.out);
     const std::string out = args->trial.out;
-    write_file_atomic((fs::path(out) / "summary.csv").string(), summary_csv(summarize(folder.records)));
+    write_file_atomic((fs::path(out) / "summary.csv").string(),
+                      without_timing_columns(summary_csv(summarize(folder.records))));
     write_file_atomic((fs::path(out) / "trials.csv").string(), trials_csv(folder.records));
     LeaderboardParams params;
     params.reference = args->reference;
