@@ -47,6 +47,17 @@ void x_label(cv::Mat& img, const std::string& s, int x, int y, int slot) {
   if (h > 0) rot(cv::Rect(0, rot.rows - h, rot.cols, h)).copyTo(img(cv::Rect(x0, y + 4, rot.cols, h)));
 }
 
+/// The bottom margin for x labels: it grows with the longest (rotated)
+/// label, up to half the chart's height.
+int label_margin(const std::vector<std::string>& labels, const RenderParams& params) {
+  int longest = 0;
+  for (const auto& s : labels) {
+    int base = 0;
+    longest = std::max(longest, cv::getTextSize(s, kFont, 0.42, 1, &base).width);
+  }
+  return std::clamp(longest + 16, kBottom, params.chart_height / 2);
+}
+
 /// The axes of a chart of rates from 0 to 1: grid lines every 0.1, labels
 /// every 0.2, in the box x0..x1, y0 (top)..y1 (bottom).
 void rate_axes(cv::Mat& img, int x0, int x1, int y0, int y1) {
@@ -68,13 +79,9 @@ std::string row_label(const SummaryRow& r) {
 }  // namespace
 
 cv::Mat chart_success_rates(const std::vector<SummaryRow>& rows, const RenderParams& params) {
-  // The bottom margin grows with the longest (rotated) label, up to half the height.
-  int longest = 0;
-  for (const auto& r : rows) {
-    int base = 0;
-    longest = std::max(longest, cv::getTextSize(row_label(r) + " n=" + std::to_string(r.trials), kFont, 0.42, 1, &base).width);
-  }
-  const int bottom = std::clamp(longest + 16, kBottom, params.chart_height / 2);
+  std::vector<std::string> labels;
+  for (const auto& r : rows) labels.push_back(row_label(r) + " n=" + std::to_string(r.trials));
+  const int bottom = label_margin(labels, params);
   cv::Mat img(params.chart_height + bottom - kBottom, params.chart_width, CV_8UC3, kWhite);
   const int x0 = kLeft, x1 = img.cols - kRight, y0 = kTop, y1 = img.rows - bottom;
   text(img, "Success rate with Wilson 95 % interval", cv::Point(kLeft, 25), 0.6);
@@ -218,9 +225,18 @@ cv::Mat chart_leaderboard(const Leaderboard& board, const RenderParams& params) 
   for (const auto& f : board.families) labels.push_back(f);
   for (const auto& b : board.bands) labels.push_back("band " + b);
   const size_t n_planners = board.planners.size();
-  cv::Mat img(params.chart_height, std::max(params.chart_width, static_cast<int>(labels.size() * (n_planners * 14 + 20)) + kLeft + kRight),
+  const size_t families = board.families.size();
+  auto stats = [&](const PlannerBoard& pb, size_t g) -> const GroupStats& {
+    if (g == 0) return pb.overall;
+    return g <= families ? pb.family.at(board.families[g - 1]) : pb.band.at(board.bands[g - 1 - families]);
+  };
+  if (n_planners > 0)
+    for (size_t g = 0; g < labels.size(); ++g) labels[g] += " n=" + std::to_string(stats(board.planners[0], g).trials);
+  const int bottom = label_margin(labels, params);
+  cv::Mat img(params.chart_height + bottom - kBottom,
+              std::max(params.chart_width, static_cast<int>(labels.size() * (n_planners * 14 + 20)) + kLeft + kRight),
               CV_8UC3, kWhite);
-  const int x0 = kLeft, x1 = img.cols - kRight, y0 = kTop + 20, y1 = img.rows - kBottom;
+  const int x0 = kLeft, x1 = img.cols - kRight, y0 = kTop + 20, y1 = img.rows - bottom;
   text(img, "Success per planner with Wilson 95 % interval: overall, per family, per blind-flight band",
        cv::Point(kLeft, 22), 0.55);
   for (size_t i = 0; i < n_planners; ++i) {
@@ -232,11 +248,6 @@ cv::Mat chart_leaderboard(const Leaderboard& board, const RenderParams& params) 
   if (n_planners == 0) return img;
   auto y_of = [&](double v) { return static_cast<int>(std::lround(y1 - (y1 - y0) * std::clamp(v, 0.0, 1.0))); };
   const double slot = static_cast<double>(x1 - x0) / labels.size();
-  const size_t families = board.families.size();
-  auto stats = [&](const PlannerBoard& pb, size_t g) -> const GroupStats& {
-    if (g == 0) return pb.overall;
-    return g <= families ? pb.family.at(board.families[g - 1]) : pb.band.at(board.bands[g - 1 - families]);
-  };
   for (size_t g = 0; g < labels.size(); ++g) {
     const double bar = slot * 0.8 / n_planners;
     for (size_t i = 0; i < n_planners; ++i) {
@@ -254,7 +265,7 @@ cv::Mat chart_leaderboard(const Leaderboard& board, const RenderParams& params) 
       cv::line(img, cv::Point(cx - 2, hi), cv::Point(cx + 2, hi), kBlack, 1, cv::LINE_AA);
     }
     const int cx = static_cast<int>(std::lround(x0 + slot * (g + 0.5)));
-    x_label(img, labels[g] + " n=" + std::to_string(stats(board.planners[0], g).trials), cx, y1, static_cast<int>(slot));
+    x_label(img, labels[g], cx, y1, static_cast<int>(slot));
   }
   return img;
 }
