@@ -1,6 +1,6 @@
-// A results folder as the renderer reads it (provenance.json with the
-// resolved scenarios and the master seed, trials.jsonl), and the
-// deterministic re-simulation of one of its trials with a TraceRecorder.
+// A results folder as the renderer uses it (read with
+// sim/results_folder.hpp): its trials found by key, and the deterministic
+// re-simulation of one of them with a TraceRecorder.
 #pragma once
 #include <cstdint>
 #include <nlohmann/json.hpp>
@@ -12,25 +12,9 @@
 #include "render/render_params.hpp"
 #include "render/trial_trace.hpp"
 #include "scenario/scenario.hpp"
+#include "sim/results_folder.hpp"
 
 namespace ranav {
-
-/// One scenario of the run, with the swept values it was run with.
-struct ResultsVariant {
-  Scenario scenario;
-  nlohmann::json params = nlohmann::json::object();
-};
-
-struct ResultsFolder {
-  std::string dir;
-  uint64_t master_seed = 1;
-  std::vector<ResultsVariant> variants;
-  std::vector<TrialRecord> records;
-};
-
-/// Reads DIR/provenance.json and DIR/trials.jsonl; throws InputError naming
-/// the file (and the JSON pointer or line) when either is missing or malformed.
-ResultsFolder read_results_folder(const std::string& dir);
 
 /// SCENARIO:PLANNER:INDEX (split at the last two colons).
 struct TrialKey {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "common/geometry.hpp"
+#include "metrics/leaderboard.hpp"
 #include "metrics/summary.hpp"
 #include "pathbench/pathbench_run.hpp"
 #include "perception/ssc/ssc_grid.hpp"
@@ -44,12 +45,14 @@ class FigureWriter {
   /// planned and executed paths on the map `representative`; -1: the risk
   /// fields only) into `dir`.
   virtual void pathbench_figures(const PathBenchRun& run, int representative, const std::string& dir) const = 0;
+  /// The leaderboard's chart (render/charts.hpp) as the PNG `path`.
+  virtual void leaderboard(const Leaderboard& board, const std::string& path) const = 0;
   /// semantic.png, input.png and risk.png of `ranav perceive` into `dir`.
   virtual void perceive_figures(const PerceiveFigures& figures, const std::string& dir) const = 0;
 };
 
 /// Interface version: the module's entry returns nothing for another one.
-constexpr int kFiguresModuleVersion = 1;
+constexpr int kFiguresModuleVersion = 2;
 
 /// The C symbol of the module's entry, `const FigureWriter* entry(int version)`.
 constexpr const char* kFiguresModuleEntry = "ranav_figures_module";

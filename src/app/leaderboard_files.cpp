@@ -2,10 +2,9 @@
 
 #include <filesystem>
 
+#include "app/figures_module.hpp"
 #include "common/file_io.hpp"
 #include "metrics/results_io.hpp"
-#include "render/charts.hpp"
-#include "render/path_figures.hpp"
 #include "suite/family.hpp"
 
 namespace ranav {
@@ -35,7 +34,7 @@ Leaderboard write_leaderboard(const ResultsFolder& folder, const LeaderboardPara
   ensure_directory(out_dir);
   write_file_atomic((fs::path(out_dir) / md_name).string(), header + leaderboard_markdown(board) + footer);
   write_file_atomic((fs::path(out_dir) / "leaderboard.csv").string(), leaderboard_csv(board));
-  write_file_atomic((fs::path(out_dir) / "leaderboard.png").string(), encode_png(chart_leaderboard(board, RenderParams())));
+  figure_writer().leaderboard(board, (fs::path(out_dir) / "leaderboard.png").string());
   return board;
 }
 

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "metrics/leaderboard.hpp"
-#include "render/results_folder.hpp"
+#include "sim/results_folder.hpp"
 
 namespace ranav {
 

@@ -27,6 +27,9 @@ class OpenCvFigureWriter : public FigureWriter {
   void pathbench_figures(const PathBenchRun& run, int representative, const std::string& dir) const override {
     write_pathbench_figures(run, representative, dir);
   }
+  void leaderboard(const Leaderboard& board, const std::string& path) const override {
+    write_png(path, chart_leaderboard(board, RenderParams()));
+  }
   void perceive_figures(const PerceiveFigures& f, const std::string& dir) const override {
     const ColumnFigureStyle style;
     write_png(dir + "/semantic.png", draw_semantic_top_view(f.completed, f.grid, f.name + " | " + f.method, style));
