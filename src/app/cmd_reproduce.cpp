@@ -5,6 +5,7 @@
 //   closed_loop/      scenes 1 and 2, ego, ranav-rastar, ranav, astar, dstar
 //   learned_perception/ the semantic planners again on LMSCNet's semantics
 //   label_noise_NN/   the semantic planners again with NN % of hit labels confused
+//   ablation/         the reaction ablation: the closed loop with one change each
 //   figures/          charts and the ranav-vs-ego figures of both scenes
 //   REPORT.md         the paper's numbers beside ours, with paragraphs
 // The files depend on the seed, the trial and map counts and the build only;
@@ -25,6 +26,7 @@
 #include "app/trial_args.hpp"
 #include "common/file_io.hpp"
 #include "perception/scene_completer.hpp"
+#include "scenario/scenario_io.hpp"
 
 namespace ranav {
 namespace {
@@ -59,6 +61,30 @@ std::vector<std::string> label_noise_sets(double p) {
       sets.push_back(k + "label_noise_p_" + c + "=" + value);
   }
   return sets;
+}
+
+/// The reaction ablation (docs/reaction.md): each entry reruns `planners` on
+/// both scenes with one change from the default configuration.
+struct AblationSpec {
+  const char* folder;
+  const char* what;
+  std::vector<std::string> planners;
+  std::vector<std::string> sets;
+};
+
+const std::vector<AblationSpec>& ablation_specs() {
+  static const std::vector<AblationSpec> specs{
+      {"ideal", "`ideal` plant (no latency, no lag)", kClosedLoopPlanners, {"robot.reaction=ideal"}},
+      {"ego_no_sensor_latency", "no sensor latency", {"ego"}, {"sensor.latency_s=0"}},
+      {"ego_no_planning_latency", "no planning latency", {"ego"}, {"robot.planning_latency_s=0"}},
+      {"ego_no_actuation_lag", "no actuation lag or jerk limit", {"ego"},
+       {"robot.actuation_tau_s=0", "robot.jerk_max=0"}},
+      {"ego_no_emergency_stop", "no emergency stop", {"ego"}, {"planner.ego.emergency_time=0"}},
+      {"ego_absolute_lbfgs", "absolute L-BFGS test", {"ego"}, {"planner.ego.lbfgs_tolerance=absolute"}},
+      {"ego_point_robot_inflation", "inflation without the robot radius (released EGO)", {"ego"},
+       {"planner.ego.inflate_by_robot_radius=false"}},
+  };
+  return specs;
 }
 
 class Stopwatch {
@@ -158,6 +184,15 @@ int reproduce(const ReproduceArgs& args) {
     rep.noise.push_back(std::move(level));
   }
   rep.stages.push_back({"label noise", stage.lap()});
+
+  rep.reaction = load_scenario_file(scenes.front()).robot.reaction;
+  for (const AblationSpec& a : ablation_specs()) {
+    std::cerr << "reproduce: ablation, " << a.what << "\n";
+    ReportAblation row{a.what, a.planners, a.sets, {}};
+    row.batch = run_report_batch(scenes, a.planners, a.sets, args, std::string("ablation/") + a.folder, describe);
+    rep.ablation.push_back(std::move(row));
+  }
+  rep.stages.push_back({"ablation", stage.lap()});
 
   std::cerr << "reproduce: figures\n";
   const FigureWriter& figures = figure_writer();

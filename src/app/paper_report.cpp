@@ -1,6 +1,7 @@
 #include "app/paper_report.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <map>
 #include <set>
@@ -283,6 +284,77 @@ void noise_section(std::ostringstream& md, const ReproduceReport& rep) {
   }
 }
 
+std::string signed_change(const PairedChange& c) {
+  const int d = c.won - c.lost;
+  return (d > 0 ? "+" : "") + std::to_string(d) + " (" + std::to_string(c.won) + " won, " + std::to_string(c.lost) +
+         " lost)";
+}
+
+void ablation_table(std::ostringstream& md, const ReproduceReport& rep) {
+  md << "| Change from the default | Method |";
+  for (const auto& scene : paper_scenes()) md << " " << scene << " | change |";
+  md << "\n|---|---|";
+  for (size_t i = 0; i < paper_scenes().size(); ++i) md << "---|---:|";
+  md << "\n";
+  for (const auto& a : rep.ablation) {
+    for (const auto& planner : a.planners) {
+      md << "| " << a.what << " | `" << planner << "` |";
+      for (const auto& scene : paper_scenes()) {
+        const SummaryRow* base = find_row(rep.closed_loop.rows, scene, planner);
+        const SummaryRow* r = find_row(a.batch.rows, scene, planner);
+        if (!base || !r) {
+          md << " - | - |";
+          continue;
+        }
+        md << " " << ci_text(*r) << " | "
+           << signed_change(paired_change(rep.closed_loop.records, a.batch.records, scene, planner)) << " |";
+      }
+      md << "\n";
+    }
+  }
+  md << "\n";
+}
+
+// One paragraph per scene: every change that moved a planner by at least
+// `kNoticed` trials, largest first, read from the paired records.
+void ablation_paragraph(std::ostringstream& md, const ReproduceReport& rep, const std::string& scene) {
+  constexpr int kNoticed = 2;
+  struct Moved {
+    std::string text;
+    int by;
+  };
+  std::vector<Moved> moved;
+  for (const auto& a : rep.ablation)
+    for (const auto& planner : a.planners) {
+      const PairedChange c = paired_change(rep.closed_loop.records, a.batch.records, scene, planner);
+      if (c.n > 0 && std::abs(c.won - c.lost) >= kNoticed)
+        moved.push_back({a.what + " moves `" + planner + "` by " + signed_change(c), c.won - c.lost});
+    }
+  std::stable_sort(moved.begin(), moved.end(),
+                   [](const Moved& x, const Moved& y) { return std::abs(x.by) > std::abs(y.by); });
+  md << "**" << scene_title(scene) << ".** ";
+  if (moved.empty()) md << "No change moves any planner by " << kNoticed << " trials or more.";
+  for (size_t i = 0; i < moved.size(); ++i) {
+    std::string text = moved[i].text;
+    if (i == 0) text[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(text[0])));
+    md << (i ? "; " : "") << text;
+  }
+  md << (moved.empty() ? "" : ".") << " Changes are net trials (successes only with the change minus successes "
+     << "only without it, same trials).\n\n";
+}
+
+void ablation_section(std::ostringstream& md, const ReproduceReport& rep) {
+  if (rep.ablation.empty()) return;
+  md << "## Reaction and the idealisations of EGO-Planner (ablation)\n\n";
+  md << "The closed-loop table above flies with the reaction preset `" << rep.reaction
+     << "` (docs/reaction.md: sensor and planning latency, the attitude loop's lag and jerk limit). Each row "
+        "below reruns the same trials with one change from that configuration, in folder `ablation/`; "
+        "\"change\" is the net number of trials gained against the table above on the same trials "
+        "(won: succeed only with the change; lost: only without it).\n\n";
+  ablation_table(md, rep);
+  for (const auto& scene : paper_scenes()) ablation_paragraph(md, rep, scene);
+}
+
 void figures_section(std::ostringstream& md, const ReproduceReport& rep) {
   if (rep.figures.empty()) return;
   md << "## Figures\n\n";
@@ -356,6 +428,24 @@ void timings_section(std::ostringstream& md, const ReproduceReport& rep) {
 
 }  // namespace
 
+PairedChange paired_change(const std::vector<TrialRecord>& base, const std::vector<TrialRecord>& variant,
+                           const std::string& scenario, const std::string& planner) {
+  std::map<int, bool> base_success;
+  for (const auto& r : base)
+    if (r.scenario == scenario && r.planner == planner) base_success[r.trial] = r.outcome == Outcome::Success;
+  PairedChange c;
+  for (const auto& r : variant) {
+    if (r.scenario != scenario || r.planner != planner) continue;
+    const auto it = base_success.find(r.trial);
+    if (it == base_success.end()) continue;
+    ++c.n;
+    const bool ok = r.outcome == Outcome::Success;
+    c.won += ok && !it->second;
+    c.lost += !ok && it->second;
+  }
+  return c;
+}
+
 PairedFlight paired_flight_times(const std::vector<TrialRecord>& records, const std::string& scenario,
                                  const std::vector<std::string>& planners) {
   std::map<int, std::map<std::string, double>> by_trial;
@@ -397,6 +487,7 @@ std::string reproduce_report_markdown(const ReproduceReport& rep) {
   closed_loop_table(md, rep.closed_loop);
   for (const auto& scene : paper_scenes()) closed_loop_paragraph(md, rep.closed_loop, scene);
   noise_section(md, rep);
+  ablation_section(md, rep);
   figures_section(md, rep);
   timings_section(md, rep);
   return md.str();

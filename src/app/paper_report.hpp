@@ -28,6 +28,15 @@ struct ReportNoiseLevel {
   ReportBatch batch;
 };
 
+/// One row group of the reaction ablation: `planners` rerun on both scenes
+/// with `sets` on top of the closed-loop table's configuration.
+struct ReportAblation {
+  std::string what;  // what the sets change, for the table
+  std::vector<std::string> planners;
+  std::vector<std::string> sets;
+  ReportBatch batch;
+};
+
 struct ReportFigure {
   std::string path;  // relative to the report's folder
   std::string caption;
@@ -51,6 +60,9 @@ struct ReproduceReport {
   /// empty dir when not run.
   ReportBatch learned;
   std::string learned_model;  // the model file, as given to the command
+  /// The reaction preset of the closed-loop table and the ablation against it.
+  std::string reaction;
+  std::vector<ReportAblation> ablation;
   std::vector<ReportFigure> figures;
   // Timings: differ from run to run and go to the last section only.
   int jobs = 1;
@@ -65,6 +77,15 @@ inline constexpr const char* kReportTimingsHeading = "## Timings (differ from ru
 
 /// REPORT.md.
 std::string reproduce_report_markdown(const ReproduceReport& report);
+
+/// How a variant's outcomes differ from the base's on the same trials of
+/// `planner` on `scenario`: `won` trials succeed only in the variant, `lost`
+/// only in the base, over `n` trials present in both.
+struct PairedChange {
+  int n = 0, won = 0, lost = 0;
+};
+PairedChange paired_change(const std::vector<TrialRecord>& base, const std::vector<TrialRecord>& variant,
+                           const std::string& scenario, const std::string& planner);
 
 /// Mean flight time of each planner over the trials that every one of
 /// `planners` completed successfully on `scenario` (a paired comparison);

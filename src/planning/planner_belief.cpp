@@ -23,6 +23,9 @@ void PlannerBeliefParams::describe_occupancy(ParamTable& t) {
   add_params_except(t, m, {"map_inflation_m"});
   t.add("obstacle_inflation", obstacle_inflation,
         "inflation beyond the robot radius [m] (EGO: 0.099, one cell)", 0, 10);
+  t.add("inflate_by_robot_radius", inflate_by_robot_radius,
+        "inflate obstacles by the robot radius plus obstacle_inflation (false: obstacle_inflation alone, released "
+        "EGO's point robot)");
 }
 
 void PlannerBeliefParams::describe_semantic(ParamTable& t) {
@@ -43,7 +46,7 @@ void PlannerBeliefParams::describe_semantic(ParamTable& t) {
 PlannerBelief::PlannerBelief(const PlannerBeliefParams& params, bool semantic, double robot_radius, RandomStream label_noise)
     : params_(params), map_([&] {
         OccupancyParams m = params.map;
-        m.inflation_m = robot_radius + params.obstacle_inflation;
+        m.inflation_m = (params.inflate_by_robot_radius ? robot_radius : 0.0) + params.obstacle_inflation;
         return m;
       }()) {
   if (semantic) {

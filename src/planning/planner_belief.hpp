@@ -22,6 +22,10 @@ namespace ranav {
 struct PlannerBeliefParams {
   OccupancyParams map;              // mode "ego": the box is cleared and re-marked per scan
   double obstacle_inflation = 0.099;  // m added to the robot radius (EGO: one cell less 1 mm)
+  // Released EGO inflates by obstacle_inflation alone (a point robot); here
+  // the robot radius is added by default, because without it a 0.2 m robot
+  // plans through gaps narrower than itself (docs/deviations.md).
+  bool inflate_by_robot_radius = true;
   // Semantic part (RA-Nav planners only).
   ScanTrackerParams tracker;
   RiskParams risk;

@@ -1,6 +1,7 @@
 #include "scenario/scenario.hpp"
 
 #include <algorithm>
+#include "common/error.hpp"
 
 namespace ranav {
 
@@ -21,6 +22,18 @@ void RobotSpec::describe(ParamTable& t) {
   t.add("v_max", v_max, "speed limit (m/s)", 0.01, 50);
   t.add("a_max", a_max, "acceleration limit (m/s^2)", 0.01, 100);
   t.add("altitude", altitude, "flight height (m)", 0, 1000);
+  std::vector<std::string> names;
+  for (const ReactionPreset& p : reaction_presets()) names.push_back(p.name);
+  t.add("reaction", reaction,
+        "preset of the reaction fields (sensor.latency_s and the five below); fields given override it", names);
+  t.add("planning_latency_s", planning_latency_s,
+        "time from a planning call until its trajectory is flown; the previous one is flown meanwhile (s)", 0, 10);
+  t.add("actuation_tau_s", actuation_tau_s,
+        "time constant of the first-order lag of the achieved behind the commanded acceleration (s); 0: none", 0, 10);
+  t.add("jerk_max", jerk_max, "limit on the rate of change of the achieved acceleration (m/s^3); 0: none", 0, 1e6);
+  t.add("tracking_noise", tracking_noise,
+        "standard deviation of a disturbance acceleration the controller must reject (m/s^2); 0: none", 0, 100);
+  t.add("tracking_noise_tau_s", tracking_noise_tau_s, "correlation time of that disturbance (s)", 0.001, 1000);
 }
 
 void SensorSpec::describe(ParamTable& t) {
@@ -29,6 +42,33 @@ void SensorSpec::describe(ParamTable& t) {
   t.add("resolution_deg", resolution_deg, "angle between rays (deg)", 0.01, 45);
   t.add("rate_hz", rate_hz, "scans per second", 0.1, 1000);
   t.add("range_noise", range_noise, "standard deviation of Gaussian range noise (m)", 0, 10);
+  t.add("latency_s", latency_s,
+        "time from the capture of a scan until the planner receives it; its time stays the capture time (s)", 0, 10);
+}
+
+const std::vector<ReactionPreset>& reaction_presets() {
+  // quadrotor: a small quadrotor with a 10 Hz LiDAR (docs/reaction.md):
+  // half a sweep plus driver and mapping, one trajectory-server tick plus
+  // transport, the attitude loop's time constant, g times the body-rate limit.
+  static const std::vector<ReactionPreset> presets = {
+      {"ideal", 0.0, 0.0, 0.0, 0.0, 0.0},
+      {"quadrotor", 0.06, 0.02, 0.15, 37.7, 0.0},
+  };
+  return presets;
+}
+
+void apply_reaction_preset(const std::string& name, RobotSpec& robot, SensorSpec& sensor) {
+  for (const ReactionPreset& p : reaction_presets()) {
+    if (p.name != name) continue;
+    robot.reaction = p.name;
+    sensor.latency_s = p.sensor_latency_s;
+    robot.planning_latency_s = p.planning_latency_s;
+    robot.actuation_tau_s = p.actuation_tau_s;
+    robot.jerk_max = p.jerk_max;
+    robot.tracking_noise = p.tracking_noise;
+    return;
+  }
+  throw InputError("unknown reaction preset '" + name + "'");
 }
 
 void TrialSpec::describe(ParamTable& t) {

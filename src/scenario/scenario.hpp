@@ -71,7 +71,13 @@ struct Obstacle {
   Behaviour behaviour;
 };
 
-/// The robot and its limits (point mass in the plane at a fixed altitude).
+/// The robot and its limits (point mass in the plane at a fixed altitude),
+/// and how fast it reacts (docs/reaction.md): the latency between a planning
+/// call and the flight of its trajectory, the lag of the achieved behind the
+/// commanded acceleration, and an optional disturbance that the tracking
+/// controller must reject. `reaction` names a preset of these fields and of
+/// SensorSpec::latency_s (reaction_presets()); fields written in the file
+/// override it.
 struct RobotSpec {
   Vec2 start = Vec2::Zero();
   Vec2 goal = Vec2::Zero();
@@ -79,6 +85,12 @@ struct RobotSpec {
   double v_max = 2.0;     // m/s
   double a_max = 3.0;     // m/s^2
   double altitude = 1.0;  // m, flight height
+  std::string reaction = "ideal";   // preset: ideal | quadrotor
+  double planning_latency_s = 0.0;  // s from a planning call until its trajectory is flown
+  double actuation_tau_s = 0.0;     // s, time constant of the first-order lag (0: none)
+  double jerk_max = 0.0;            // m/s^3, limit on the achieved acceleration's rate (0: none)
+  double tracking_noise = 0.0;      // m/s^2, standard deviation of the disturbance acceleration (0: none)
+  double tracking_noise_tau_s = 0.5;  // s, correlation time of that disturbance
   void describe(ParamTable& t);
 };
 
@@ -91,8 +103,29 @@ struct SensorSpec {
   double resolution_deg = 0.5;  // deg between rays
   double rate_hz = 10.0;        // scans per second
   double range_noise = 0.0;     // m, standard deviation of Gaussian range noise
+  double latency_s = 0.0;       // s from the capture of a scan until the planner receives it
   void describe(ParamTable& t);
 };
+
+/// A named set of the reaction fields of RobotSpec and SensorSpec.
+struct ReactionPreset {
+  std::string name;
+  double sensor_latency_s = 0.0;
+  double planning_latency_s = 0.0;
+  double actuation_tau_s = 0.0;
+  double jerk_max = 0.0;
+  double tracking_noise = 0.0;
+};
+
+/// The presets, `ideal` (all zero: scans reach the planner the step they are
+/// taken, a trajectory is flown the step it is made, the achieved
+/// acceleration is the commanded one) first. Their values and sources are
+/// in docs/reaction.md.
+const std::vector<ReactionPreset>& reaction_presets();
+
+/// Sets robot.reaction to `name` and the fields of that preset; throws
+/// InputError for an unknown name.
+void apply_reaction_preset(const std::string& name, RobotSpec& robot, SensorSpec& sensor);
 
 /// Trial settings of a scenario.
 struct TrialSpec {

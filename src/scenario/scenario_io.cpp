@@ -268,6 +268,12 @@ Scenario scenario_from_json(const json& doc, std::vector<std::string>& errors) {
   if (auto r = doc.find("robot"); r != doc.end()) {
     s.robot.start = vec2(r->at("start"));
     s.robot.goal = vec2(r->at("goal"));
+    // The preset first, so that the fields written beside it override it (an
+    // unknown name is reported by the robot block's table below).
+    const auto preset = r->find("reaction");
+    if (preset != r->end() && preset->is_string())
+      for (const ReactionPreset& p : reaction_presets())
+        if (p.name == preset->get<std::string>()) apply_reaction_preset(p.name, s.robot, s.sensor);
   }
   load_block(s.robot, doc, "robot", {"start", "goal"}, errors);
   load_block(s.sensor, doc, "sensor", {}, errors);

@@ -11,11 +11,13 @@
 
 #include "common/error.hpp"
 #include "common/rng.hpp"
+#include "control/plant.hpp"
 #include "control/point_mass.hpp"
 #include "metrics/flight_quality.hpp"
 #include "scenario/randomize.hpp"
 #include "sensing/lidar2d.hpp"
 #include "sensing/lidar3d.hpp"
+#include "sim/delay_line.hpp"
 #include "sim/perception_measure.hpp"
 #include "sim/planner_registry.hpp"
 #include "common/thread_cpu_clock.hpp"
@@ -59,6 +61,24 @@ class Schedule {
   long count_ = 0;
 };
 
+PlantParams plant_params(const RobotSpec& robot) {
+  PlantParams p;
+  p.a_max = robot.a_max;
+  p.v_max = robot.v_max;
+  p.actuation_tau_s = robot.actuation_tau_s;
+  p.jerk_max = robot.jerk_max;
+  p.tracking_noise = robot.tracking_noise;
+  p.tracking_noise_tau_s = robot.tracking_noise_tau_s;
+  return p;
+}
+
+/// A scan on its way to the planner, with the world's objects at its capture
+/// (what the planner's perception of it is measured against).
+struct CapturedScan {
+  Scan scan;
+  std::vector<TruthObject> truth;
+};
+
 /// The mutable state of one trial in flight.
 class TrialRun {
  public:
@@ -73,6 +93,10 @@ class TrialRun {
         planner_(std::move(planner)),
         trial_(trial),
         controller_(opt.loop.controller),
+        plant_(plant_params(drawn.robot),
+               RandomStream(opt.master_seed, drawn.name, static_cast<uint64_t>(trial), "plant")),
+        scans_in_(delay_steps(drawn.sensor.latency_s, drawn.step_s)),
+        trajectories_in_(delay_steps(drawn.robot.planning_latency_s, drawn.step_s)),
         observer_(observer),
         rec_(rec),
         quality_(drawn.robot.start, drawn.robot.goal, drawn.step_s, drawn.trials.lateral_dead_band) {
@@ -95,6 +119,8 @@ class TrialRun {
   /// Compares the planner's perceived objects with the world's, once per scan.
   void measure_perception();
   Vec2 command(const RobotState& st);
+  /// Takes a scan at `st` and sends it on its way to the planner.
+  void capture(const RobotState& st, std::optional<Schedule>& clouds, std::optional<Lidar3D>& lidar3d);
 
   const Scenario& s_;
   std::string name_;
@@ -104,11 +130,16 @@ class TrialRun {
   std::unique_ptr<Planner> planner_;
   int trial_;
   TrackingController controller_;
+  Plant plant_;
+  DelayLine<CapturedScan> scans_in_;         // sensor latency
+  DelayLine<TrajectoryPtr> trajectories_in_;  // planning latency
   TrialObserver* observer_;
   TrialRecord& rec_;
   RobotLimits limits_;
-  std::optional<Scan> scan_;
-  TrajectoryPtr trajectory_;
+  std::optional<Scan> scan_;                 // the latest scan the planner has received
+  std::vector<TruthObject> scan_truth_;     // the world's objects when scan_ was taken
+  TrajectoryPtr trajectory_;                // the trajectory being flown
+  bool produced_ = false;                   // the planner has produced a trajectory
   Vec2 accel_ = Vec2::Zero();
   TrajectoryHash hash_;
   double path_length_ = 0.0;
@@ -176,7 +207,8 @@ void TrialRun::plan(const RobotState& st) {
   switch (r.status) {
     case PlanResult::Status::Ok:
       if (r.trajectory) {
-        trajectory_ = std::move(r.trajectory);
+        trajectories_in_.push(world_.step_index(), std::move(r.trajectory));
+        produced_ = true;
         ++rec_.replans;
       }
       break;
@@ -194,7 +226,7 @@ void TrialRun::measure_perception() {
   const Perception* perception = planner_->perception();
   if (!perception || !scan_ || scan_->t <= measured_scan_t_) return;
   measured_scan_t_ = scan_->t;
-  perception_measure_.add_frame(scan_->t, truth_objects(world_), perception->objects());
+  perception_measure_.add_frame(scan_->t, scan_truth_, perception->objects());
 }
 
 Vec2 TrialRun::command(const RobotState& st) {
@@ -209,13 +241,21 @@ Vec2 TrialRun::command(const RobotState& st) {
     return Vec2::Zero();
   }
   const Vec2 a = controller_.acceleration(st.p, st.v, ref, limits_.a_max);
-  const Vec2 v_next = PointMass::next_velocity(st.v, a, s_.step_s, limits_.a_max, limits_.v_max);
+  const Vec2 v_next = plant_.next_velocity(st.v, a, s_.step_s);
   // A finite reference can still overflow the controller (a reference 1e308 m away).
   if (!finite(v_next)) {
     end(Outcome::Error, "velocity command is not finite at t=" + std::to_string(st.t));
     return Vec2::Zero();
   }
   return v_next;
+}
+
+void TrialRun::capture(const RobotState& st, std::optional<Schedule>& clouds, std::optional<Lidar3D>& lidar3d) {
+  CapturedScan c{lidar_.scan(world_, st.t), {}};
+  if (clouds && clouds->due(st.t))
+    c.scan.cloud = std::make_shared<const Scan3D>(lidar3d->scan(world_, Vec3(st.p.x(), st.p.y(), s_.robot.altitude)));
+  if (planner_->perception()) c.truth = truth_objects(world_);
+  scans_in_.push(world_.step_index(), std::move(c));
 }
 
 void TrialRun::fly() {
@@ -280,16 +320,17 @@ void TrialRun::fly() {
                               std::to_string(st.t) + " s, before timeout_s");
       return;
     }
-    const bool scanned = scans.due(st.t);
-    if (scanned) {
-      scan_ = lidar_.scan(world_, st.t);
-      if (clouds && clouds->due(st.t))
-        scan_->cloud = std::make_shared<const Scan3D>(lidar3d->scan(world_, Vec3(st.p.x(), st.p.y(), s_.robot.altitude)));
+    if (scans.due(st.t)) capture(st, clouds, lidar3d);
+    std::optional<CapturedScan> delivered = scans_in_.take_due(world_.step_index());
+    if (delivered) {
+      scan_ = std::move(delivered->scan);
+      scan_truth_ = std::move(delivered->truth);
     }
     if (plans.due(st.t)) plan(st);
-    if (scanned && observer_) observer_->on_scan(world_, st, *scan_, planner_->perception());
+    if (std::optional<TrajectoryPtr> next = trajectories_in_.take_due(world_.step_index())) trajectory_ = *next;
+    if (delivered && observer_) observer_->on_scan(world_, st, *scan_, planner_->perception());
     if (ended_) return;
-    if (!trajectory_ && st.t >= opt_.loop.no_trajectory_timeout_s) {
+    if (!produced_ && st.t >= opt_.loop.no_trajectory_timeout_s) {
       end(Outcome::Failure, "planner produced no trajectory in " +
                                 std::to_string(opt_.loop.no_trajectory_timeout_s) + " s" +
                                 (last_failure_.empty() ? "" : " (last failed call: " + last_failure_ + ")"));

@@ -30,15 +30,19 @@ TEST_CASE("reproduce writes every experiment and a report that --jobs does not c
   for (const char* f : {"REPORT.md", "pathsearch/pathsearch.md", "pathsearch/paths_static.png",
                         "closed_loop/trials.jsonl", "closed_loop/summary.csv", "label_noise_10/trials.jsonl",
                         "label_noise_30/trials.jsonl", "learned_perception/trials.jsonl", "figures/success_rates.png",
-                        "figures/scene1_urban_ranav_vs_ego_top.png", "figures/scene2_outdoor_ranav_vs_ego_3d.png"})
+                        "figures/scene1_urban_ranav_vs_ego_top.png", "figures/scene2_outdoor_ranav_vs_ego_3d.png",
+                        "ablation/ideal/trials.jsonl", "ablation/ego_no_emergency_stop/trials.jsonl"})
     CHECK(fs::exists(a / f));
   // 2 scenes x 5 planners x 2 trials; the label-noise runs have the 2 semantic planners.
   CHECK(read_trials_jsonl((a / "closed_loop/trials.jsonl").string(), false).size() == 20);
   CHECK(read_trials_jsonl((a / "label_noise_30/trials.jsonl").string(), false).size() == 8);
   CHECK(read_trials_jsonl((a / "learned_perception/trials.jsonl").string(), false).size() == 8);
+  CHECK(read_trials_jsonl((a / "ablation/ideal/trials.jsonl").string(), false).size() == 20);
+  CHECK(read_trials_jsonl((a / "ablation/ego_absolute_lbfgs/trials.jsonl").string(), false).size() == 4);
 
   const std::string report = read_text(a / "REPORT.md");
   for (const char* must : {"## Path search", "## Closed loop", "## Robustness to imperfect semantics", "LMSCNet",
+                           "## Reaction and the idealisations of EGO-Planner", "| no emergency stop | `ego` |",
                            "Ours: success [Wilson 95 %]", "EGO-Planner", "| scene1_urban |", "| scene2_outdoor |"})
     CHECK(report.find(must) != std::string::npos);
   CHECK(reproducible_part(report) == reproducible_part(read_text(b / "REPORT.md")));
@@ -47,6 +51,28 @@ TEST_CASE("reproduce writes every experiment and a report that --jobs does not c
   CHECK(records_without_timings(a / "learned_perception/trials.jsonl") ==
         records_without_timings(b / "learned_perception/trials.jsonl"));
   CHECK(read_text(a / "pathsearch/pathsearch.md") == read_text(b / "pathsearch/pathsearch.md"));
+}
+
+TEST_CASE("the ablation's change counts trials won and lost on the same trials only") {
+  auto rec = [](const char* planner, int trial, Outcome o) {
+    TrialRecord r;
+    r.scenario = "s";
+    r.planner = planner;
+    r.trial = trial;
+    r.outcome = o;
+    return r;
+  };
+  const Outcome S = Outcome::Success, C = Outcome::Collision;
+  const std::vector<TrialRecord> base{rec("ego", 0, S), rec("ego", 1, C), rec("ego", 2, S), rec("ego", 3, C),
+                                      rec("ranav", 1, S)};
+  // trial 4 is not in the base, the ranav record is another planner's: neither counts.
+  const std::vector<TrialRecord> variant{rec("ego", 0, S), rec("ego", 1, S), rec("ego", 2, C), rec("ego", 3, S),
+                                         rec("ego", 4, S), rec("ranav", 1, C)};
+  const PairedChange c = paired_change(base, variant, "s", "ego");
+  CHECK(c.n == 4);
+  CHECK(c.won == 2);
+  CHECK(c.lost == 1);
+  CHECK(paired_change(base, variant, "other", "ego").n == 0);
 }
 
 TEST_CASE("reproduce names a missing scene completion model and exits with 2 before running anything") {

@@ -262,8 +262,12 @@ TEST_CASE("robot, sensor and trials ranges are the same in the schema and in des
     for (const auto& e : t.entries()) {
       INFO(block << "." << e.key);
       REQUIRE(p.contains(e.key));
-      CHECK(p[e.key]["minimum"].get<double>() == e.lo);
-      CHECK(p[e.key]["maximum"].get<double>() == e.hi);
+      if (e.kind == ParamInfo::Kind::String) {
+        CHECK(p[e.key]["enum"] == nlohmann::json(e.choices));
+      } else {
+        CHECK(p[e.key]["minimum"].get<double>() == e.lo);
+        CHECK(p[e.key]["maximum"].get<double>() == e.hi);
+      }
       CHECK(p[e.key]["default"] == e.default_value);
       CHECK(p[e.key]["description"] == e.doc);
     }
@@ -392,4 +396,33 @@ TEST_CASE("social-force parameters: the scenario's block, each person's override
   CHECK(t.obstacles[1].behaviour.motion.social.interaction_range == 0.5);
   CHECK(t.obstacles[1].behaviour.motion.social.relaxation_time == 0.7);
   CHECK(t.social_force.interaction_range == 0.5);
+}
+
+TEST_CASE("a reaction preset sets the reaction fields, and fields written beside it override it", "[scenario][reaction]") {
+  const Scenario plain = parse_scenario(kMinimal, "m.json");
+  CHECK(plain.robot.reaction == "ideal");
+  CHECK(plain.sensor.latency_s == 0.0);
+  CHECK(plain.robot.planning_latency_s == 0.0);
+  CHECK(plain.robot.actuation_tau_s == 0.0);
+  CHECK(plain.robot.jerk_max == 0.0);
+  CHECK(plain.robot.tracking_noise == 0.0);
+
+  const ReactionPreset& quad = reaction_presets().at(1);
+  REQUIRE(quad.name == "quadrotor");
+  const Scenario q = parse_scenario(kMinimal, "m.json", {"robot.reaction=quadrotor"});
+  CHECK(q.robot.reaction == "quadrotor");
+  CHECK(q.sensor.latency_s == quad.sensor_latency_s);
+  CHECK(q.robot.planning_latency_s == quad.planning_latency_s);
+  CHECK(q.robot.actuation_tau_s == quad.actuation_tau_s);
+  CHECK(q.robot.jerk_max == quad.jerk_max);
+
+  const Scenario o = parse_scenario(kMinimal, "m.json",
+                                    {"robot.reaction=quadrotor", "robot.actuation_tau_s=0.3", "sensor.latency_s=0"});
+  CHECK(o.robot.actuation_tau_s == 0.3);
+  CHECK(o.sensor.latency_s == 0.0);
+  CHECK(o.robot.planning_latency_s == quad.planning_latency_s);
+
+  CHECK(reaction_presets().front().name == "ideal");
+  CHECK_THROWS_WITH(parse_scenario(kMinimal, "m.json", {"robot.reaction=fast"}),
+                    Catch::Contains("/robot/reaction") && Catch::Contains("quadrotor"));
 }
