@@ -52,7 +52,8 @@ const std::vector<ReactionPreset>& reaction_presets() {
   // transport, the attitude loop's time constant, g times the body-rate limit.
   static const std::vector<ReactionPreset> presets = {
       {"ideal", 0.0, 0.0, 0.0, 0.0, 0.0},
-      {"quadrotor", 0.06, 0.02, 0.15, 37.7, 0.0},
+      {"quadrotor", quadrotor_reaction::kSensorLatencyS, quadrotor_reaction::kPlanningLatencyS,
+       quadrotor_reaction::kActuationTauS, quadrotor_reaction::kJerkMax, 0.0},
   };
   return presets;
 }

@@ -71,6 +71,15 @@ struct Obstacle {
   Behaviour behaviour;
 };
 
+/// The `quadrotor` reaction preset (docs/reaction.md, with the sources of
+/// each value): the default of every scenario.
+namespace quadrotor_reaction {
+inline constexpr double kSensorLatencyS = 0.06;    // half a 10 Hz sweep, driver and mapping
+inline constexpr double kPlanningLatencyS = 0.02;  // one trajectory-server tick and transport
+inline constexpr double kActuationTauS = 0.15;     // the attitude loop's time constant
+inline constexpr double kJerkMax = 37.7;           // g times the roll and pitch rate limit
+}  // namespace quadrotor_reaction
+
 /// The robot and its limits (point mass in the plane at a fixed altitude),
 /// and how fast it reacts (docs/reaction.md): the latency between a planning
 /// call and the flight of its trajectory, the lag of the achieved behind the
@@ -85,10 +94,13 @@ struct RobotSpec {
   double v_max = 2.0;     // m/s
   double a_max = 3.0;     // m/s^2
   double altitude = 1.0;  // m, flight height
-  std::string reaction = "ideal";   // preset: ideal | quadrotor
-  double planning_latency_s = 0.0;  // s from a planning call until its trajectory is flown
-  double actuation_tau_s = 0.0;     // s, time constant of the first-order lag (0: none)
-  double jerk_max = 0.0;            // m/s^3, limit on the achieved acceleration's rate (0: none)
+  std::string reaction = "quadrotor";  // preset: ideal | quadrotor
+  // s from a planning call until its trajectory is flown
+  double planning_latency_s = quadrotor_reaction::kPlanningLatencyS;
+  // s, time constant of the first-order lag (0: none)
+  double actuation_tau_s = quadrotor_reaction::kActuationTauS;
+  // m/s^3, limit on the achieved acceleration's rate (0: none)
+  double jerk_max = quadrotor_reaction::kJerkMax;
   double tracking_noise = 0.0;      // m/s^2, standard deviation of the disturbance acceleration (0: none)
   double tracking_noise_tau_s = 0.5;  // s, correlation time of that disturbance
   void describe(ParamTable& t);
@@ -103,7 +115,8 @@ struct SensorSpec {
   double resolution_deg = 0.5;  // deg between rays
   double rate_hz = 10.0;        // scans per second
   double range_noise = 0.0;     // m, standard deviation of Gaussian range noise
-  double latency_s = 0.0;       // s from the capture of a scan until the planner receives it
+  // s from the capture of a scan until the planner receives it
+  double latency_s = quadrotor_reaction::kSensorLatencyS;
   void describe(ParamTable& t);
 };
 

@@ -26,7 +26,7 @@ nlohmann::json shape_json(const Shape& shape, const Vec2& p) {
 }  // namespace
 
 nlohmann::json scan_frame_json(long frame, const World& world, const RobotState& state, const Scan& scan,
-                               const Perception* perception) {
+                               const std::vector<TruthObject>& truth, const Perception* perception) {
   nlohmann::json j;
   j["frame"] = frame;
   j["t"] = scan.t;
@@ -34,7 +34,7 @@ nlohmann::json scan_frame_json(long frame, const World& world, const RobotState&
   j["robot"] = {{"p", xy(state.p)}, {"v", xy(state.v)}};
   j["objects"] = nlohmann::json::array();
   const std::vector<Group>& groups = world.scenario().groups;
-  for (const TruthObject& o : truth_objects(world)) {
+  for (const TruthObject& o : truth) {
     const Obstacle& ob = world.obstacle(o.id);
     nlohmann::json obj = {{"index", o.id},
                           {"id", ob.id},
@@ -63,8 +63,8 @@ nlohmann::json scan_frame_json(long frame, const World& world, const RobotState&
 }
 
 void ScanTraceRecorder::on_scan(const World& world, const RobotState& state, const Scan& scan,
-                                const Perception* perception) {
-  jsonl_ += scan_frame_json(frames_++, world, state, scan, perception).dump();
+                                const std::vector<TruthObject>& truth, const Perception* perception) {
+  jsonl_ += scan_frame_json(frames_++, world, state, scan, truth, perception).dump();
   jsonl_ += '\n';
 }
 

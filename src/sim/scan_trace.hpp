@@ -22,8 +22,10 @@ namespace ranav {
 /// `group` (its id) and `group_starter` (drawn to start in this trial) for a
 /// group member; a perceived object is to_json(PerceivedObject); a corner is
 /// {p, weight, shadow_dir}.
+/// `truth` is the world's objects at the scan's capture (the planner receives
+/// a scan a sensor latency later, and `step` and `robot` are of that step).
 nlohmann::json scan_frame_json(long frame, const World& world, const RobotState& state, const Scan& scan,
-                               const Perception* perception);
+                               const std::vector<TruthObject>& truth, const Perception* perception);
 
 /// Collects the frames of one trial as JSON lines.
 class ScanTraceRecorder : public TrialObserver {
@@ -31,7 +33,7 @@ class ScanTraceRecorder : public TrialObserver {
   void on_step(const World& world, const RobotState& state, const Scan* scan,
                const Trajectory* trajectory) override {}
   void on_scan(const World& world, const RobotState& state, const Scan& scan,
-               const Perception* perception) override;
+               const std::vector<TruthObject>& truth, const Perception* perception) override;
   /// The frames so far, one JSON object a line.
   const std::string& jsonl() const { return jsonl_; }
   long frames() const { return frames_; }

@@ -254,7 +254,7 @@ void TrialRun::capture(const RobotState& st, std::optional<Schedule>& clouds, st
   CapturedScan c{lidar_.scan(world_, st.t), {}};
   if (clouds && clouds->due(st.t))
     c.scan.cloud = std::make_shared<const Scan3D>(lidar3d->scan(world_, Vec3(st.p.x(), st.p.y(), s_.robot.altitude)));
-  if (planner_->perception()) c.truth = truth_objects(world_);
+  if (planner_->perception() || observer_) c.truth = truth_objects(world_);
   scans_in_.push(world_.step_index(), std::move(c));
 }
 
@@ -328,7 +328,7 @@ void TrialRun::fly() {
     }
     if (plans.due(st.t)) plan(st);
     if (std::optional<TrajectoryPtr> next = trajectories_in_.take_due(world_.step_index())) trajectory_ = *next;
-    if (delivered && observer_) observer_->on_scan(world_, st, *scan_, planner_->perception());
+    if (delivered && observer_) observer_->on_scan(world_, st, *scan_, scan_truth_, planner_->perception());
     if (ended_) return;
     if (!produced_ && st.t >= opt_.loop.no_trajectory_timeout_s) {
       end(Outcome::Failure, "planner produced no trajectory in " +

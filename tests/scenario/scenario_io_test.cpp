@@ -399,16 +399,24 @@ TEST_CASE("social-force parameters: the scenario's block, each person's override
 }
 
 TEST_CASE("a reaction preset sets the reaction fields, and fields written beside it override it", "[scenario][reaction]") {
-  const Scenario plain = parse_scenario(kMinimal, "m.json");
-  CHECK(plain.robot.reaction == "ideal");
-  CHECK(plain.sensor.latency_s == 0.0);
-  CHECK(plain.robot.planning_latency_s == 0.0);
-  CHECK(plain.robot.actuation_tau_s == 0.0);
-  CHECK(plain.robot.jerk_max == 0.0);
-  CHECK(plain.robot.tracking_noise == 0.0);
-
+  // The default is the quadrotor preset, field for field.
   const ReactionPreset& quad = reaction_presets().at(1);
   REQUIRE(quad.name == "quadrotor");
+  const Scenario plain = parse_scenario(kMinimal, "m.json");
+  CHECK(plain.robot.reaction == "quadrotor");
+  CHECK(plain.sensor.latency_s == quad.sensor_latency_s);
+  CHECK(plain.robot.planning_latency_s == quad.planning_latency_s);
+  CHECK(plain.robot.actuation_tau_s == quad.actuation_tau_s);
+  CHECK(plain.robot.jerk_max == quad.jerk_max);
+  CHECK(plain.robot.tracking_noise == 0.0);
+
+  const Scenario ideal = parse_scenario(kMinimal, "m.json", {"robot.reaction=ideal"});
+  CHECK(ideal.robot.reaction == "ideal");
+  CHECK(ideal.sensor.latency_s == 0.0);
+  CHECK(ideal.robot.planning_latency_s == 0.0);
+  CHECK(ideal.robot.actuation_tau_s == 0.0);
+  CHECK(ideal.robot.jerk_max == 0.0);
+
   const Scenario q = parse_scenario(kMinimal, "m.json", {"robot.reaction=quadrotor"});
   CHECK(q.robot.reaction == "quadrotor");
   CHECK(q.sensor.latency_s == quad.sensor_latency_s);

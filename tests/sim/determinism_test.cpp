@@ -53,21 +53,32 @@ TEST_CASE("the same trial twice gives an identical trajectory hash and record", 
   CHECK(w1.h.hex() != w2.h.hex());
 }
 
-// Golden hashes of the reference scenario, trial 0, seed 1, planner straight.
-// They change whenever the simulation changes (world, sensor, controller,
+// Golden hashes of the reference scenario, trial 0, seed 1, planner straight,
+// under the default reaction (quadrotor) and under the ideal preset. They
+// change whenever the simulation changes (world, sensor, controller, plant,
 // integrator, draw_trial) or the compiler/flags do. After a deliberate change,
 // re-bless: run `build/test_sim "[golden]" -s`, check the reason for the
 // difference, and paste the "actual" values printed below into these constants.
-static const char* const kGoldenTrajectoryHash = "691bef85dff18515";
-static const char* const kGoldenWorldHash = "81673c13ea693a86";
+// The ideal ones are those from before the reaction presets existed: the
+// preset keeps that simulator bit for bit.
+static const char* const kGoldenTrajectoryHash = "c574a364f4a0dc01";
+static const char* const kGoldenWorldHash = "f2ceede1ce48e4cd";
+static const char* const kGoldenIdealTrajectoryHash = "691bef85dff18515";
+static const char* const kGoldenIdealWorldHash = "81673c13ea693a86";
 
 TEST_CASE("golden hash of the reference scenario", "[sim][determinism][golden]") {
-  WorldHash w;
-  const TrialRecord r = run_trial(reference_scenario(), "straight", 0, TrialOptions{}, &w);
-  INFO("actual trajectory hash " << r.trajectory_hash << ", world hash " << w.h.hex() << ", outcome "
-                                 << to_string(r.outcome) << ", flight " << r.flight_s);
-  CHECK(r.trajectory_hash == kGoldenTrajectoryHash);
-  CHECK(w.h.hex() == kGoldenWorldHash);
+  const auto check = [](const Scenario& s, const char* trajectory_hash, const char* world_hash) {
+    WorldHash w;
+    const TrialRecord r = run_trial(s, "straight", 0, TrialOptions{}, &w);
+    INFO(s.robot.reaction << ": actual trajectory hash " << r.trajectory_hash << ", world hash " << w.h.hex()
+                          << ", outcome " << to_string(r.outcome) << ", flight " << r.flight_s);
+    CHECK(r.trajectory_hash == trajectory_hash);
+    CHECK(w.h.hex() == world_hash);
+  };
+  check(reference_scenario(), kGoldenTrajectoryHash, kGoldenWorldHash);
+  Scenario ideal = reference_scenario();
+  apply_reaction_preset("ideal", ideal.robot, ideal.sensor);
+  check(ideal, kGoldenIdealTrajectoryHash, kGoldenIdealWorldHash);
 }
 
 TEST_CASE("trials on two threads give the same records as sequential trials", "[sim][determinism]") {

@@ -34,7 +34,11 @@ TEST_CASE("a throwing, NaN or overflowing planner ends its trial as error with a
     REQUIRE_NOTHROW(r = run_trial(faulty(mode, 2), "straight", 2, TrialOptions{}));
     CHECK(r.outcome == Outcome::Error);
     CHECK(r.message.rfind(message, 0) == 0);
-    CHECK(r.flight_s == 0.0);  // at the first planning call, before the first step
+    // A throw ends the trial at the first planning call, before the first
+    // step; a bad trajectory when it is first flown, the planning latency later.
+    const double latency = faulty(mode, 2).robot.planning_latency_s;
+    CHECK(latency > 0.0);
+    CHECK(r.flight_s == Approx(std::string(mode) == "throw" ? 0.0 : latency).margin(1e-12));
     // Every other trial is the plain planner's, bit for bit.
     CHECK(run_trial(faulty(mode, 2), "straight", 1, TrialOptions{}).trajectory_hash ==
           run_trial(reference_scenario(), "straight", 1, TrialOptions{}).trajectory_hash);

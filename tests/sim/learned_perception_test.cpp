@@ -47,7 +47,7 @@ class OneClassCompleter : public SceneCompleter {
 struct ClassesSeen : TrialObserver {
   std::vector<SemanticClass> classes;
   void on_step(const World&, const RobotState&, const Scan*, const Trajectory*) override {}
-  void on_scan(const World&, const RobotState&, const Scan&, const Perception* p) override {
+  void on_scan(const World&, const RobotState&, const Scan&, const std::vector<TruthObject>&, const Perception* p) override {
     if (p)
       for (const auto& o : p->objects()) classes.push_back(o.cls);
   }
@@ -130,7 +130,7 @@ class EightChannelCompleter : public OneClassCompleter {
 struct CloudSizes : TrialObserver {
   std::vector<size_t> rays;
   void on_step(const World&, const RobotState&, const Scan*, const Trajectory*) override {}
-  void on_scan(const World&, const RobotState&, const Scan& scan, const Perception*) override {
+  void on_scan(const World&, const RobotState&, const Scan& scan, const std::vector<TruthObject>&, const Perception*) override {
     if (scan.cloud) rays.push_back(scan.cloud->rays.size());
   }
 };

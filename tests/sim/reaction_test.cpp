@@ -22,7 +22,7 @@ struct Arrivals : TrialObserver {
     if (traj && trajectory_first_step.emplace(traj, w.step_index()).second)
       trajectory_start[traj] = traj->start_time();
   }
-  void on_scan(const World& w, const RobotState&, const Scan& scan, const Perception*) override {
+  void on_scan(const World& w, const RobotState&, const Scan& scan, const std::vector<TruthObject>&, const Perception*) override {
     scan_delivered.emplace(scan.t, w.step_index());
   }
 };
@@ -82,18 +82,18 @@ TEST_CASE("a trajectory with planning latency L is not flown before L after the 
     CHECK(r.replans == static_cast<int>(a.trajectory_first_step.size()));
   }
   // Meanwhile the previous trajectory is flown: the flight is not the same.
-  Scenario ideal = braking_scene(), late = braking_scene();
+  Scenario early = braking_scene(), late = braking_scene();
+  early.robot.planning_latency_s = 0.0;
   late.robot.planning_latency_s = 0.05;
-  CHECK(run_trial(ideal, "ego", 0, TrialOptions{}).trajectory_hash !=
+  CHECK(run_trial(early, "ego", 0, TrialOptions{}).trajectory_hash !=
         run_trial(late, "ego", 0, TrialOptions{}).trajectory_hash);
 }
 
-TEST_CASE("the ideal preset is the loop without reaction, and every factor changes the flight", "[sim][reaction]") {
-  const Scenario base = reference_scenario();
-  Scenario ideal = base;
-  apply_reaction_preset("ideal", ideal.robot, ideal.sensor);
+TEST_CASE("every reaction factor changes the flight, and the same trial repeats bit for bit", "[sim][reaction]") {
+  Scenario base = reference_scenario();
+  CHECK(base.robot.reaction == "quadrotor");  // the default
+  apply_reaction_preset("ideal", base.robot, base.sensor);
   const TrialRecord r0 = run_trial(base, "ego", 1, TrialOptions{});
-  CHECK(run_trial(ideal, "ego", 1, TrialOptions{}).trajectory_hash == r0.trajectory_hash);
 
   Scenario quad = base;
   apply_reaction_preset("quadrotor", quad.robot, quad.sensor);

@@ -83,9 +83,12 @@ TEST_CASE("an observer sees every step without changing the trial", "[sim][obser
   CHECK(c.saw_trajectory);
   CHECK(c.last_t == Approx(watched.flight_s));
   CHECK(c.steps == std::lround(watched.flight_s / s.step_s) + 1);
-  // Scans at 10 Hz from t = 0; the final state is observed before the loop
-  // would take another scan.
-  CHECK(c.scans == static_cast<long>(std::ceil(watched.flight_s * s.sensor.rate_hz - 1e-9)));
+  // Scans at 10 Hz from t = 0, each seen when the planner receives it (the
+  // sensor latency later); the final state is observed before the loop
+  // would hand over another.
+  CHECK(s.sensor.latency_s > 0.0);
+  CHECK(c.scans ==
+        static_cast<long>(std::ceil((watched.flight_s - s.sensor.latency_s) * s.sensor.rate_hz - 1e-9)));
 }
 
 namespace {
