@@ -22,7 +22,7 @@ bool mentions(const std::string& text, const std::string& word) { return text.fi
 
 }  // namespace
 
-TEST_CASE("--help, validate and a trial without learned perception load neither libtorch nor OpenCV",
+TEST_CASE("ranav --help, validate and a trial without learned perception load neither libtorch nor OpenCV",
           "[app][runtime_module]") {
   const fs::path out = test::scratch_dir("runtime_module_run");
   for (const std::string args :
