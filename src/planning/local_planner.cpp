@@ -257,7 +257,9 @@ PlanResult LocalPlanner::step(const PlannerInput& in) {
         state_ = FsmState::ExecTraj;
         return ok();
       }
-      state_ = FsmState::GenNewTraj;  // EGO: a failed replan starts over from odometry
+      // Not as released: EGO stays in REPLAN_TRAJ and retries while the old
+      // trajectory is flown (docs/deviations.md).
+      state_ = FsmState::GenNewTraj;
       failed.message = why;
       return failed;
     }
