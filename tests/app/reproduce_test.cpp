@@ -6,6 +6,7 @@
 
 #include "app/paper_report.hpp"
 #include "tests/app/ranav_cli.hpp"
+#include "tests/support/trial_checks.hpp"
 
 namespace fs = std::filesystem;
 using namespace ranav;
@@ -54,14 +55,7 @@ TEST_CASE("reproduce writes every experiment and a report that --jobs does not c
 }
 
 TEST_CASE("the ablation's change counts trials won and lost on the same trials only") {
-  auto rec = [](const char* planner, int trial, Outcome o) {
-    TrialRecord r;
-    r.scenario = "s";
-    r.planner = planner;
-    r.trial = trial;
-    r.outcome = o;
-    return r;
-  };
+  auto rec = [](const char* planner, int trial, Outcome o) { return outcome_record("s", planner, trial, o); };
   const Outcome S = Outcome::Success, C = Outcome::Collision;
   const std::vector<TrialRecord> base{rec("ego", 0, S), rec("ego", 1, C), rec("ego", 2, S), rec("ego", 3, C),
                                       rec("ranav", 1, S)};

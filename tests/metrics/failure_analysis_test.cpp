@@ -1,17 +1,15 @@
 #include <catch2/catch.hpp>
 
 #include "metrics/failure_analysis.hpp"
+#include "tests/support/trial_checks.hpp"
 
 using namespace ranav;
+using ranav::test::outcome_record;
 
 namespace {
 TrialRecord rec(const std::string& scenario, const std::string& planner, int trial, Outcome o,
                 const std::string& id = "", const std::string& cls = "", bool standing = false) {
-  TrialRecord r;
-  r.scenario = scenario;
-  r.planner = planner;
-  r.trial = trial;
-  r.outcome = o;
+  TrialRecord r = outcome_record(scenario, planner, trial, o);
   r.collided_with = id;
   r.collided_class = cls;
   r.collided_was_standing = standing;

@@ -2,17 +2,15 @@
 
 #include "common/error.hpp"
 #include "metrics/leaderboard.hpp"
+#include "tests/support/trial_checks.hpp"
 
 using namespace ranav;
+using ranav::test::outcome_record;
 
 namespace {
 
 TrialRecord rec(const std::string& scenario, const std::string& planner, int trial, Outcome o, double flight = 0.0) {
-  TrialRecord r;
-  r.scenario = scenario;
-  r.planner = planner;
-  r.trial = trial;
-  r.outcome = o;
+  TrialRecord r = outcome_record(scenario, planner, trial, o);
   r.flight_s = flight;
   r.extra["path_ratio"] = 1.0 + 0.1 * trial;
   r.extra["time_ratio"] = 1.5;

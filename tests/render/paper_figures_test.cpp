@@ -13,20 +13,15 @@
 #include "render/top_down.hpp"
 #include "scenario/scenario_io.hpp"
 #include "sim/trial.hpp"
+#include "tests/support/trial_checks.hpp"
 
 using namespace ranav;
+using ranav::test::outcome_record;
 namespace fs = std::filesystem;
 
 namespace {
 
-TrialRecord record(const std::string& planner, int trial, Outcome o) {
-  TrialRecord r;
-  r.scenario = "s";
-  r.planner = planner;
-  r.trial = trial;
-  r.outcome = o;
-  return r;
-}
+TrialRecord record(const std::string& planner, int trial, Outcome o) { return outcome_record("s", planner, trial, o); }
 
 ResultsFolder folder_of(std::vector<TrialRecord> records) {
   ResultsFolder f;

@@ -1,6 +1,6 @@
 // Watching and describing closed-loop trials in tests: the peak speed and
-// acceleration a trial flew and planned, and a one-line account of a record
-// for the INFO of a failed check.
+// acceleration a trial flew and planned, a one-line account of a record
+// for the INFO of a failed check, and records made by hand.
 #pragma once
 #include <algorithm>
 #include <string>
@@ -9,6 +9,18 @@
 #include "sim/trial_observer.hpp"
 
 namespace ranav::test {
+
+/// A record with only its key and outcome set, for tests of what reads
+/// records (summaries, leaderboards, reports).
+inline TrialRecord outcome_record(const std::string& scenario, const std::string& planner, int trial,
+                                  Outcome outcome) {
+  TrialRecord r;
+  r.scenario = scenario;
+  r.planner = planner;
+  r.trial = trial;
+  r.outcome = outcome;
+  return r;
+}
 
 /// The largest speed and acceleration over a trial, of the flown states
 /// (acceleration as the difference of consecutive velocities over their
