@@ -10,11 +10,14 @@ void AnchorPairParams::describe(ParamTable& t) {
         "fraction of the control polygon examined for collisions (EGO: 2/3)", 0.05, 1);
   t.add("guide_max_expansions", guide_max_expansions,
         "expansion cap of one guide-path A* (replaces the wall-clock limit)", 1, 1e8);
+  t.add("guide_failure", guide_failure,
+        "when a run of colliding control points has no guide path: keep the other runs' pairs, or "
+        "fail the plan (EGO: keep_pairs)", {"keep_pairs", "fail_plan"});
 }
 
 std::vector<CollisionSegment> find_collision_segments(const ControlPoints& q,
                                                       const OccupancyGrid& grid, int first,
-                                                      int last) {
+                                                      int last, bool* open_run) {
   std::vector<CollisionSegment> segs;
   const int n = static_cast<int>(q.cols());
   int i = first;
@@ -27,7 +30,10 @@ std::vector<CollisionSegment> find_collision_segments(const ControlPoints& q,
     s.in = i - 1;
     int j = i;
     while (j < n && is_blocked(grid, q.col(j))) ++j;
-    if (s.in < 0 || j >= n) break;  // no free point on one side: nothing to guide towards
+    if (s.in < 0 || j >= n) {  // no free point on one side: nothing to guide towards
+      if (open_run) *open_run = true;
+      break;
+    }
     s.out = j;
     segs.push_back(s);
     i = j + 1;
@@ -47,14 +53,16 @@ int AnchorPairBuilder::last_checked(int n) const {
 }
 
 bool AnchorPairBuilder::build(const ControlPoints& q, const OccupancyGrid& grid,
-                              AnchorPairs& pairs, int* added, const std::vector<char>* only_new) {
+                              AnchorPairs& pairs, int* added, const std::vector<char>* only_new,
+                              bool* open_run) {
   const int n = static_cast<int>(q.cols());
   if (static_cast<int>(pairs.size()) != n) pairs.assign(n, {});
   int count = 0;
-  const auto segs = find_collision_segments(q, grid, kBsplineDegree, last_checked(n));
+  const auto segs = find_collision_segments(q, grid, kBsplineDegree, last_checked(n), open_run);
+  const bool keep = params_.guide_failure == "keep_pairs";
   bool ok = true;
   for (const auto& s : segs) {
-    if (!pairs_for_segment(q, grid, s, pairs, count, only_new)) ok = false;
+    if (!pairs_for_segment(q, grid, s, pairs, count, only_new) && !keep) ok = false;
   }
   if (added) *added = count;
   return ok;

@@ -4,6 +4,7 @@
 // control points on either side, and each colliding Q_j gets a point p on the
 // obstacle surface and a unit direction v towards the guide path.
 #pragma once
+#include <string>
 #include <vector>
 
 #include "common/params.hpp"
@@ -18,6 +19,9 @@ namespace ranav {
 struct AnchorPairParams {
   double check_fraction = 2.0 / 3.0;  // fraction of the control polygon examined (EGO: the nearest 2/3)
   int guide_max_expansions = 20000;   // expansion cap of one guide A* (replaces EGO's wall-clock limit)
+  // When no guide path is found for a run: "keep_pairs" keeps the pairs of
+  // the other runs and goes on (EGO), "fail_plan" fails the plan.
+  std::string guide_failure = "fail_plan";
   void describe(ParamTable& t);
 };
 
@@ -29,10 +33,11 @@ struct CollisionSegment {
 };
 
 /// Finds the runs of blocked control points among Q_first .. Q_last (inclusive);
-/// a run reaching Q_last is closed by the first free point after it (none: dropped).
+/// a run reaching Q_last is closed by the first free point after it (none:
+/// dropped, and *open_run set when given).
 std::vector<CollisionSegment> find_collision_segments(const ControlPoints& q,
                                                       const OccupancyGrid& grid, int first,
-                                                      int last);
+                                                      int last, bool* open_run = nullptr);
 
 /// Builds anchor pairs with a reusable guide-path search.
 class AnchorPairBuilder {
@@ -44,9 +49,12 @@ class AnchorPairBuilder {
   /// and only the first check_fraction is examined). Only control points in
   /// `only_new` (when not null: entry j != 0) get pairs. Returns false when a
   /// guide path cannot be found (the plan fails), true otherwise; `added`
-  /// counts the pairs added.
+  /// counts the pairs added; `open_run` is set when a run has no free point
+  /// after it. With guide_failure = "keep_pairs" a missing guide path only
+  /// leaves its run without pairs.
   bool build(const ControlPoints& q, const OccupancyGrid& grid, AnchorPairs& pairs,
-             int* added = nullptr, const std::vector<char>* only_new = nullptr);
+             int* added = nullptr, const std::vector<char>* only_new = nullptr,
+             bool* open_run = nullptr);
 
   /// The last index examined for N control points.
   int last_checked(int n) const;

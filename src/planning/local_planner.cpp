@@ -27,6 +27,14 @@ void FsmParams::describe(ParamTable& t) {
   t.add("random_retry_scale", random_retry_scale,
         "lateral range of that point as a fraction of |start - target|, before EGO's growth with the "
         "failure count (EGO: 0.8)", 0, 10);
+  t.add("replan_attempts", replan_attempts,
+        "attempts of a replan from the current trajectory: its remainder, a fresh polynomial from its "
+        "state, a random one (EGO: 3)", 1, 3);
+  t.add("failed_replan", failed_replan,
+        "after a failed replan: retry while the old trajectory is flown, or restart from the robot's "
+        "state (EGO: retry)", {"retry", "restart"});
+  t.add("fresh_start_acceleration", fresh_start_acceleration,
+        "start acceleration of a fresh plan (EGO: zero)", {"zero", "measured"});
 }
 
 const char* to_string(FsmState s) {
@@ -173,6 +181,46 @@ bool LocalPlanner::make_plan_once(double t, const TrajectoryPoint& start, bool r
   return true;
 }
 
+bool LocalPlanner::plan_from_current_traj(double t, std::string& why) {
+  const TrajectoryPoint now = traj_->sample(t);
+  const int attempts = params_.fsm.replan_attempts;
+  if (make_plan(t, now, true, why)) return true;
+  if (attempts >= 2 && make_plan(t, now, false, why)) return true;
+  return attempts >= 3 && make_plan(t, now, false, why, random_via(now.p));
+}
+
+bool LocalPlanner::replan_current(double t, std::string& why) {
+  // A trajectory flown to its end has one remainder attempt, then a fresh plan.
+  const bool ended = t >= traj_->end_time();
+  if (ended ? make_plan(t, traj_->sample(t), true, why) : plan_from_current_traj(t, why)) {
+    state_ = FsmState::ExecTraj;
+    return true;
+  }
+  const bool retry = !ended && params_.fsm.failed_replan == "retry";
+  state_ = retry ? FsmState::ReplanTraj : FsmState::GenNewTraj;
+  return false;
+}
+
+PlanResult LocalPlanner::on_collision(double t, double hit_t) {
+  std::string why;
+  if (plan_from_current_traj(t, why)) {
+    state_ = FsmState::ExecTraj;
+    return ok();
+  }
+  if (hit_t - t < params_.safety.emergency_time) {
+    // EGO publishes its stop once: a robot already braking keeps braking.
+    if (state_ != FsmState::EmergencyStop)
+      traj_ = make_braking_trajectory(traj_->sample(t), t, limits_.a_max);
+    state_ = FsmState::EmergencyStop;
+    return ok();
+  }
+  state_ = FsmState::ReplanTraj;
+  PlanResult failed;
+  failed.status = PlanResult::Status::Failed;
+  failed.message = why;
+  return failed;
+}
+
 PlanResult LocalPlanner::plan(const PlannerInput& in) {
   planned_ = false;
   PlanResult r = step(in);
@@ -212,26 +260,13 @@ PlanResult LocalPlanner::step(const PlannerInput& in) {
 
   // The safety check (20 Hz) runs whenever a planned trajectory is followed,
   // also while new plans keep failing.
-  if (traj_ && state_ != FsmState::EmergencyStop && t >= next_safety_t_) {
+  const bool check_now = params_.safety.in_every_state || state_ != FsmState::EmergencyStop;
+  if (traj_ && check_now && t >= next_safety_t_) {
     next_safety_t_ += 1.0 / params_.safety.rate_hz;
     if (next_safety_t_ <= t) next_safety_t_ = t + 1.0 / params_.safety.rate_hz;
     const SafetyVerdict v =
         check_trajectory(*traj_, t, limits_.v_max, belief_->occupancy(), params_.safety);
-    if (v.collision) {
-      const TrajectoryPoint now = traj_->sample(t);
-      if (make_plan(t, now, true, why)) {
-        state_ = FsmState::ExecTraj;
-        return ok();
-      }
-      if (v.time - t < params_.safety.emergency_time) {
-        traj_ = make_braking_trajectory(now, t, limits_.a_max);
-        state_ = FsmState::EmergencyStop;
-        return ok();
-      }
-      state_ = FsmState::ReplanTraj;
-      failed.message = why;
-      return failed;
-    }
+    if (v.collision) return on_collision(t, v.time);
   }
 
   switch (state_) {
@@ -240,7 +275,8 @@ PlanResult LocalPlanner::step(const PlannerInput& in) {
       state_ = FsmState::GenNewTraj;
       [[fallthrough]];
     case FsmState::GenNewTraj: {
-      TrajectoryPoint start{in.state.p, in.state.v, in.state.a};
+      const bool zero_acc = params_.fsm.fresh_start_acceleration == "zero";
+      TrajectoryPoint start{in.state.p, in.state.v, zero_acc ? Vec2::Zero() : in.state.a};
       std::optional<Vec2> via;
       if (params_.fsm.random_retry && gen_failed_last_) via = random_via(start.p);
       if (make_plan(t, start, false, why, via)) {
@@ -252,17 +288,10 @@ PlanResult LocalPlanner::step(const PlannerInput& in) {
       failed.message = why;
       return failed;
     }
-    case FsmState::ReplanTraj: {
-      if (make_plan(t, traj_->sample(t), true, why)) {
-        state_ = FsmState::ExecTraj;
-        return ok();
-      }
-      // Not as released: EGO stays in REPLAN_TRAJ and retries while the old
-      // trajectory is flown (docs/deviations.md).
-      state_ = FsmState::GenNewTraj;
+    case FsmState::ReplanTraj:
+      if (replan_current(t, why)) return ok();
       failed.message = why;
       return failed;
-    }
     case FsmState::EmergencyStop:
       if (in.state.v.norm() < params_.fsm.stop_speed) state_ = FsmState::GenNewTraj;
       return keep;
@@ -274,8 +303,7 @@ PlanResult LocalPlanner::step(const PlannerInput& in) {
   if (dg < params_.fsm.thresh_no_replan) return keep;
   const bool ended = t >= traj_->end_time();
   if (ended || (in.state.p - traj_start_pos_).norm() >= params_.fsm.thresh_replan) {
-    if (make_plan(t, traj_->sample(t), true, why)) return ok();
-    state_ = FsmState::GenNewTraj;
+    if (replan_current(t, why)) return ok();
     failed.message = why;
     return failed;
   }

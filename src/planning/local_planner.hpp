@@ -10,8 +10,11 @@
 // replan within thresh_no_replan of the goal; a replan once thresh_replan has
 // been travelled since the current trajectory's start, starting from that
 // trajectory evaluated now. The safety check (20 Hz) samples the first 2/3
-// of the trajectory; on a collision it replans, and if that fails with the
-// collision closer than emergency_time the robot brakes at a_max.
+// of the trajectory (the rest once past it); on a collision it replans with
+// up to three attempts (EGO's planFromCurrentTraj: the previous trajectory's
+// remainder, a fresh polynomial from its state, a random one), and if they
+// fail with the collision closer than emergency_time the robot brakes at
+// a_max. A failed replan is retried while the old trajectory is flown.
 #pragma once
 #include <memory>
 #include <optional>
@@ -41,6 +44,15 @@ struct FsmParams {
   // x |start - target|, n the consecutive failures).
   bool random_retry = true;
   double random_retry_scale = 0.8;
+  // Attempts of a replan from the current trajectory before it counts as
+  // failed (EGO's planFromCurrentTraj: 3; 1 = the remainder only).
+  int replan_attempts = 1;
+  // After a failed replan: "retry" stays in REPLAN_TRAJ and tries again every
+  // call while the old trajectory is flown (EGO); "restart" plans afresh from
+  // the robot's state (GEN_NEW_TRAJ).
+  std::string failed_replan = "restart";
+  // Start acceleration of a fresh plan: "zero" (EGO) or the "measured" one.
+  std::string fresh_start_acceleration = "measured";
   void describe(ParamTable& t);
 };
 
@@ -94,6 +106,13 @@ class LocalPlanner : public Planner {
                  const std::optional<Vec2>& via = std::nullopt);
   bool make_plan_once(double t, const TrajectoryPoint& start, bool replan, std::string& why,
                       const std::optional<Vec2>& via);
+  /// EGO's planFromCurrentTraj: up to replan_attempts plans from traj_ at t.
+  bool plan_from_current_traj(double t, std::string& why);
+  /// What the safety check does on a collision found at `hit_t`.
+  PlanResult on_collision(double t, double hit_t);
+  /// A replan from traj_ at t, and the state it leaves the FSM in (EXEC_TRAJ,
+  /// or after a failure REPLAN_TRAJ to retry or GEN_NEW_TRAJ to restart).
+  bool replan_current(double t, std::string& why);
   /// EGO's random intermediate point for a retried fresh plan from `start`.
   Vec2 random_via(const Vec2& start);
   PlanResult ok();

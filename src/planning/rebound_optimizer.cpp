@@ -34,6 +34,9 @@ void ReboundParams::describe(ParamTable& t) {
         "relative excess over v_max/a_max that triggers time reallocation (EGO: 0.05)", 0, 10);
   t.add("collision_sample_step", collision_sample_step,
         "spacing of the back-end's collision check [m]", 1e-3, 1);
+  t.add("rebound_trigger", rebound_trigger,
+        "when the iterate is tested for new obstacles: as released (gated, one-cell tolerance, "
+        "failures) or at every evaluation (EGO: released)", {"released", "every_evaluation"});
   t.add("pair_memory", pair_memory,
         "keep the previous plan's anchor pairs while their obstacle is mapped (not in released EGO)");
   t.add("pair_memory_radius", pair_memory_radius,
@@ -46,6 +49,8 @@ const char* to_string(ReboundStatus s) {
     case ReboundStatus::GuideFailed: return "no guide path";
     case ReboundStatus::CollisionAfterRebound: return "collision after rebound";
     case ReboundStatus::CollisionAfterRefine: return "collision after refinement";
+    case ReboundStatus::TooManyRebounds: return "too many rebounds";
+    case ReboundStatus::OpenCollisionRun: return "collision run reaches the end";
   }
   return "?";
 }
@@ -80,15 +85,18 @@ namespace {
 
 /// Control points that lie in an obstacle none of their pairs accounts for
 /// (behind no pair's plane): EGO's "new obstacle" test of the rebound.
+/// Released EGO also counts a point within one cell in front of a plane as known.
 std::vector<char> newly_colliding(const ControlPoints& q, const OccupancyGrid& grid,
-                                  const AnchorPairs& pairs, int last, bool& any) {
+                                  const AnchorPairs& pairs, int last, bool released, bool& any) {
   std::vector<char> mask(q.cols(), 0);
   any = false;
   for (int i = kBsplineDegree; i <= last; ++i) {
     if (!is_blocked(grid, q.col(i))) continue;
     bool known = false;
-    for (const AnchorPair& ap : pairs[i])
-      if ((q.col(i) - ap.p).dot(ap.v) <= 0.0) known = true;
+    for (const AnchorPair& ap : pairs[i]) {
+      const double d = (q.col(i) - ap.p).dot(ap.v);
+      if (released ? d < grid.resolution() : d <= 0.0) known = true;
+    }
     if (!known) {
       mask[i] = 1;
       any = true;
@@ -127,6 +135,8 @@ ReboundResult ReboundOptimizer::optimize(UniformBspline& spline, const ReboundPr
   BsplineOptimizerParams op = params_.optimizer;
   op.v_max = problem.v_max;
   op.a_max = problem.a_max;
+  const bool released = params_.rebound_trigger == "released";
+  op.gate_restarts = released;
   const bool risk_on = params_.use_risk && problem.predicted && !problem.predicted->objects.empty();
 
   AnchorPairs pairs(n);
@@ -144,13 +154,13 @@ ReboundResult ReboundOptimizer::optimize(UniformBspline& spline, const ReboundPr
 
   // Rebound: new pairs and a restart whenever the iterate enters an obstacle
   // no pair accounts for.
-  bool guide_failed = false;
+  bool guide_failed = false, open_run = false;
   const RestartHook hook = [&](const ControlPoints& qe) {
     bool any = false;
-    const std::vector<char> mask = newly_colliding(qe, grid, pairs, last, any);
+    const std::vector<char> mask = newly_colliding(qe, grid, pairs, last, released, any);
     if (!any) return false;
     int added = 0;
-    if (!anchors_.build(qe, grid, pairs, &added, &mask)) guide_failed = true;
+    if (!anchors_.build(qe, grid, pairs, &added, &mask, &open_run)) guide_failed = true;
     return added > 0;
   };
   for (;;) {
@@ -162,6 +172,10 @@ ReboundResult ReboundOptimizer::optimize(UniformBspline& spline, const ReboundPr
       res.status = ReboundStatus::GuideFailed;
       return res;
     }
+    if (released && (open_run || res.rebounds >= params_.optimizer.max_restarts)) {
+      res.status = open_run ? ReboundStatus::OpenCollisionRun : ReboundStatus::TooManyRebounds;
+      return res;
+    }
     if (!spline_collides(UniformBspline(q, ts, t0), grid)) break;
     if (res.doublings >= params_.max_collision_doublings) {
       res.status = ReboundStatus::CollisionAfterRebound;
@@ -171,7 +185,7 @@ ReboundResult ReboundOptimizer::optimize(UniformBspline& spline, const ReboundPr
     ++res.doublings;
     op.lambda_collision *= 2.0;
     bool any = false;
-    const std::vector<char> mask = newly_colliding(q, grid, pairs, last, any);
+    const std::vector<char> mask = newly_colliding(q, grid, pairs, last, released, any);
     if (any && !anchors_.build(q, grid, pairs, nullptr, &mask)) {
       res.status = ReboundStatus::GuideFailed;
       return res;

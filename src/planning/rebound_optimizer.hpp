@@ -12,6 +12,7 @@
 //             (+ lr Jr); a collision after refinement fails the plan.
 #pragma once
 #include <string>
+#include <vector>
 
 #include "common/params.hpp"
 #include "planning/anchor_pairs.hpp"
@@ -31,6 +32,14 @@ struct ReboundParams {
   int max_reallocations = 3;          // time-reallocation + refine rounds per plan
   double realloc_tolerance = 0.05;    // relative excess over v_max/a_max that triggers reallocation
   double collision_sample_step = 0.05;  // m between samples of the back-end's collision check
+  // When the iterate is tested for new obstacles: "released" as EGO (after
+  // more than 3 evaluations of a run and once Js per free point is below 0.1;
+  // a point within one cell of a known plane is not new; a colliding run
+  // with no free point after it, or reaching the cap of 20 rebounds, fails
+  // the plan);
+  // "every_evaluation" at every evaluation, a point counting as known only
+  // behind a plane, such runs dropped, and the test switched off after 20.
+  std::string rebound_trigger = "every_evaluation";
   // Anchor-pair memory (our addition, not in the released EGO): a replan
   // starts from the previous trajectory, which no longer collides, so it
   // gets no pairs and smoothing erodes the clearance plan after plan. With
@@ -46,7 +55,9 @@ enum class ReboundStatus {
   Ok,
   GuideFailed,            // no guide path around a colliding segment
   CollisionAfterRebound,  // still colliding after every lambda_collision doubling
-  CollisionAfterRefine    // the refined spline collides (EGO fails the plan)
+  CollisionAfterRefine,   // the refined spline collides (EGO fails the plan)
+  TooManyRebounds,        // the rebound cap was reached (released trigger)
+  OpenCollisionRun        // a colliding run reaches the polygon's end (released trigger)
 };
 const char* to_string(ReboundStatus s);
 

@@ -1,6 +1,8 @@
 // The safety check of EGO-Planner's FSM (20 Hz): sample the part of the
-// current trajectory still to come, up to a fraction of its duration, in the
-// latest inflated occupancy grid.
+// current trajectory still to come, up to a fraction of its duration (the
+// whole remainder once the robot is past that fraction, as released), in the
+// latest inflated occupancy grid, where a point outside the planner's map
+// counts as blocked (released EGO's grid map says so for the check).
 #pragma once
 #include "common/params.hpp"
 #include "planning/occupancy_lookup.hpp"
@@ -14,6 +16,9 @@ struct SafetyCheckParams {
   double horizon_fraction = 2.0 / 3.0;   // fraction of the trajectory's duration checked (from its start)
   double sample_step_m = 0.05;           // spatial sampling step (half a map cell at 0.1 m)
   double emergency_time = 1.0;           // s: a collision closer than this stops the robot when replanning fails
+  bool check_remainder = false;          // past horizon_fraction, check to the trajectory's end (EGO: yes)
+  bool outside_map_blocked = false;      // a sample outside the planner's map is a collision (EGO: yes)
+  bool in_every_state = false;           // also check while braking in EMERGENCY_STOP (EGO: yes)
   void describe(ParamTable& t);
 };
 
@@ -24,8 +29,9 @@ struct SafetyVerdict {
   Vec2 point = Vec2::Zero();
 };
 
-/// Samples `traj` from time `now` to start + horizon_fraction x duration with
-/// about sample_step_m between samples (from its speed bound `v_bound`).
+/// Samples `traj` from time `now` to start + horizon_fraction x duration (to
+/// its end when `now` is past that and check_remainder is set) with about
+/// sample_step_m between samples (from its speed bound `v_bound`).
 SafetyVerdict check_trajectory(const Trajectory& traj, double now, double v_bound,
                                const OccupancyGrid& grid, const SafetyCheckParams& params);
 

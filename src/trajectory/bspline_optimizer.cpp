@@ -124,18 +124,23 @@ OptimizeResult optimize(ControlPoints& q, const CostTerms& terms, const BsplineO
   };
   ControlPoints work = q;
   ControlPoints grad(2, n);
+  int run_evaluations = 0;  // of the current (re)start, for EGO's gate
   LbfgsObjective objective = [&](const Eigen::VectorXd& x, Eigen::VectorXd& gx, bool& stop) {
     to_points(x, work);
     grad.setZero();
-    const double f = evaluate_cost(work, terms, p, &grad).total;
+    const CostBreakdown c = evaluate_cost(work, terms, p, &grad);
     gx = Eigen::Map<const Eigen::VectorXd>(grad.data() + offset, len);
-    stop = hook && result.restarts < p.max_restarts && hook(work);
-    return f;
+    const bool open = !p.gate_restarts || (run_evaluations > p.gate_evaluations &&
+                                           c.smoothness / n_free < p.gate_smoothness);
+    ++run_evaluations;
+    stop = hook && result.restarts < p.max_restarts && open && hook(work);
+    return c.total;
   };
   const LbfgsSettings settings = p.lbfgs();
   ControlPoints shifted = q.middleCols(kBsplineDegree, n_free).colwise() - o;
   Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(shifted.data(), len);
   for (;;) {
+    run_evaluations = 0;
     LbfgsOutcome run = run_lbfgs(objective, x, settings);
     result.evaluations += run.evaluations;
     result.iterations += run.iterations;

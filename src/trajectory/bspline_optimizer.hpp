@@ -43,6 +43,13 @@ struct BsplineOptimizerParams {
   double lbfgs_ftol = 1e-4;
   double lbfgs_wolfe = 0.9;
   int max_restarts = 20;                  // EGO's rebound cap
+  // EGO's gate on the restart test (not a --set key: the rebound's
+  // `rebound_trigger` sets it): the hook is asked only once a run has made
+  // more than gate_evaluations cost evaluations and the unweighted
+  // smoothness per free control point is below gate_smoothness.
+  bool gate_restarts = false;
+  int gate_evaluations = 3;
+  double gate_smoothness = 0.1;
 
   void describe(ParamTable& t);
   /// A copy with the refinement's gradient tolerance in lbfgs_epsilon.

@@ -51,3 +51,31 @@ TEST_CASE("collision segments are bounded by free control points", "[planning][a
   CHECK_FALSE(is_blocked(g, q.col(segs[0].out)));
   for (int j = segs[0].in + 1; j < segs[0].out; ++j) CHECK(is_blocked(g, q.col(j)));
 }
+
+TEST_CASE("a run without a guide path fails the plan, or keeps the other runs' pairs as released",
+          "[planning][anchors]") {
+  // A disc at x = 5 that can be passed, and a closed ring around (9, 0): the
+  // control points inside the ring are free but no guide path reaches them.
+  OccupancyGrid g = test::disc_grid(Vec2(5.0, 0.3), 1.0);
+  for (int y = 0; y < g.height(); ++y)
+    for (int x = 0; x < g.width(); ++x) {
+      const double r = (g.cell_center({x, y}) - Vec2(9.0, 0.0)).norm();
+      if (r >= 0.6 && r <= 1.0) g(x, y) = 1;
+    }
+  const UniformBspline s = test::straight_spline(14.0);
+  const ControlPoints& q = s.control_points();
+  AnchorPairParams ap;
+  ap.check_fraction = 1.0;
+  AnchorPairs pairs;
+  CHECK_FALSE(AnchorPairBuilder(ap).build(q, g, pairs));
+  ap.guide_failure = "keep_pairs";
+  pairs.clear();
+  REQUIRE(AnchorPairBuilder(ap).build(q, g, pairs));
+  int near_disc = 0, near_ring = 0;
+  for (int i = 0; i < q.cols(); ++i) {
+    if (std::abs(q(0, i) - 5.0) < 1.0) near_disc += static_cast<int>(pairs[i].size());
+    if (std::abs(q(0, i) - 9.0) < 1.1) near_ring += static_cast<int>(pairs[i].size());
+  }
+  CHECK(near_disc > 0);
+  CHECK(near_ring == 0);
+}

@@ -24,3 +24,28 @@ TEST_CASE("the safety check fires on the checked part only", "[planning][safety]
   // Once the robot has passed the obstacle it no longer counts.
   CHECK_FALSE(check_trajectory(s, t_mid + 0.8, 2.0, near, p).collision);
 }
+
+TEST_CASE("the released safety check covers the last third once past it and the map's outside",
+          "[planning][safety]") {
+  const UniformBspline s = test::straight_spline(9.0);
+  const double t0 = s.start_time(), T = s.end_time() - t0;
+  const Vec2 late = s.position(t0 + 0.9 * T);
+  const OccupancyGrid far = test::disc_grid(late, 0.2);
+  SafetyCheckParams ours;
+  SafetyCheckParams released;
+  released.check_remainder = true;
+  released.outside_map_blocked = true;
+  const double past = t0 + 0.7 * T;  // the robot is past 2/3 of the trajectory
+  CHECK_FALSE(check_trajectory(s, past, 2.0, far, ours).collision);
+  const SafetyVerdict v = check_trajectory(s, past, 2.0, far, released);
+  REQUIRE(v.collision);
+  CHECK((v.point - late).norm() <= 0.25);
+  // Before 2/3 both check up to 2/3 only: the late obstacle is left to replans.
+  CHECK_FALSE(check_trajectory(s, t0, 2.0, far, released).collision);
+  // A grid that ends at x = 4 (the trajectory leaves it at 4 m): outside is free for ours.
+  OccupancyGrid small(90, 200, 0.1, Vec2(-5, -10), 0);
+  CHECK_FALSE(check_trajectory(s, t0, 2.0, small, ours).collision);
+  const SafetyVerdict out = check_trajectory(s, t0, 2.0, small, released);
+  REQUIRE(out.collision);
+  CHECK(out.point.x() == Approx(4.0).margin(0.06));
+}

@@ -360,3 +360,36 @@ TEST_CASE("EGO's L-BFGS tolerance is relative to |x| measured from the frame ori
   const OptimizeResult rd = optimize(d, terms, absolute);
   CHECK(rd.evaluations >= ra.evaluations);
 }
+
+TEST_CASE("EGO's gate asks the restart hook only after 3 evaluations of a smooth iterate",
+          "[optimizer]") {
+  // A zigzag: rough at first (Js per free point far above 0.1), smooth later.
+  ControlPoints q = straight_line(21);
+  for (int i = 3; i < 18; ++i) q(1, i) = (i % 2 ? 0.3 : -0.3);
+  CostTerms terms;
+  terms.ts = 0.24;
+  BsplineOptimizerParams p;
+  const int n_free = 21 - 2 * kBsplineDegree;
+  int calls = 0;
+  double worst = 0.0;
+  const RestartHook hook = [&](const ControlPoints& x) {
+    ++calls;
+    ControlPoints g = ControlPoints::Zero(2, x.cols());
+    worst = std::max(worst, smoothness_cost(x, terms.ts, SmoothnessForm::Ego, g) / n_free);
+    return false;
+  };
+  ControlPoints every = q;
+  const OptimizeResult r_every = optimize(every, terms, p, hook);
+  CHECK(calls == r_every.evaluations);
+  CHECK(worst > 0.1);
+  p.gate_restarts = true;
+  calls = 0;
+  worst = 0.0;
+  ControlPoints gated = q;
+  const OptimizeResult r_gated = optimize(gated, terms, p, hook);
+  REQUIRE(calls > 0);
+  CHECK(calls <= r_gated.evaluations - 4);
+  CHECK(worst < 0.1);
+  // Asking the hook does not change the solve when it never restarts.
+  CHECK((gated.array() == every.array()).all());
+}

@@ -1,0 +1,70 @@
+// The shared FSM after a failed replan: released EGO stays in REPLAN_TRAJ and
+// retries while the old trajectory is flown; "restart" plans afresh.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "planning/local_planner.hpp"
+
+using namespace ranav;
+
+namespace {
+
+/// A 360 deg scan from the origin: free (nothing hit) or a closed circle of
+/// wall at `ring` m around the robot, which no plan can leave.
+Scan ring_scan(double t, double ring) {
+  Scan s;
+  s.t = t;
+  s.range_max = 10.0;
+  for (int i = 0; i < 720; ++i) {
+    ScanRay r;
+    r.angle = -kPi + 2.0 * kPi * i / 720;
+    r.hit = ring > 0.0;
+    r.range = r.hit ? ring : s.range_max;
+    r.point = unit(r.angle) * r.range;
+    r.object_id = r.hit ? 0 : -1;
+    r.cls = r.hit ? SemanticClass::Building : SemanticClass::Unknown;
+    s.rays.push_back(r);
+  }
+  return s;
+}
+
+/// The ego FSM's state after a plan in free space, a ring of wall 3 m away
+/// (found by the safety check 1.5 s or more before the robot would reach it)
+/// and `calls` more calls at 100 Hz.
+FsmState state_after_ring(const std::string& failed_replan, int calls) {
+  LocalPlannerParams lp;
+  lp.fsm.failed_replan = failed_replan;
+  LocalPlannerVariant v;
+  v.name = "ego";
+  LocalPlanner p(lp, v);
+  PlannerInput in;
+  in.goal = Vec2(20, 0);
+  const Scan free_space = ring_scan(0.0, 0.0);
+  in.scan = &free_space;
+  p.reset(in.state, in.goal, in.limits);
+  REQUIRE(p.plan(in).status == PlanResult::Status::Ok);
+  REQUIRE(p.state() == FsmState::ExecTraj);
+  const Scan walled = ring_scan(0.05, 3.0);
+  in.scan = &walled;
+  for (int k = 0; k <= calls; ++k) {
+    in.t = 0.05 + 0.01 * k;
+    p.plan(in);
+  }
+  return p.state();
+}
+
+}  // namespace
+
+TEST_CASE("a failed replan is retried while the old trajectory is flown, as released",
+          "[planning][fsm]") {
+  // The safety check finds the ring, every replan fails, the hit is more than
+  // emergency_time away: REPLAN_TRAJ.
+  CHECK(state_after_ring("retry", 0) == FsmState::ReplanTraj);
+  CHECK(state_after_ring("restart", 0) == FsmState::ReplanTraj);
+  // One call later the released FSM is still retrying; ours has given the
+  // trajectory up and plans from the robot's state.
+  CHECK(state_after_ring("retry", 1) == FsmState::ReplanTraj);
+  CHECK(state_after_ring("restart", 1) == FsmState::GenNewTraj);
+  CHECK(state_after_ring("retry", 5) == FsmState::ReplanTraj);
+}
