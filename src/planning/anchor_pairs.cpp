@@ -13,6 +13,9 @@ void AnchorPairParams::describe(ParamTable& t) {
   t.add("guide_failure", guide_failure,
         "when a run of colliding control points has no guide path: keep the other runs' pairs, or "
         "fail the plan (EGO: keep_pairs)", {"keep_pairs", "fail_plan"});
+  t.add("segmentation", segmentation,
+        "how a plan's first build finds colliding runs: on the control polygon's edges (EGO) or at "
+        "the control points", {"polygon_edges", "control_points"});
 }
 
 std::vector<CollisionSegment> find_collision_segments(const ControlPoints& q,
@@ -41,6 +44,54 @@ std::vector<CollisionSegment> find_collision_segments(const ControlPoints& q,
   return segs;
 }
 
+std::vector<CollisionSegment> find_edge_segments(const ControlPoints& q, const OccupancyGrid& grid,
+                                                 int first, int last, double step,
+                                                 bool* open_run) {
+  constexpr int kEnoughFree = 2;  // EGO's ENOUGH_INTERVAL
+  std::vector<CollisionSegment> segs;
+  const int n = static_cast<int>(q.cols());
+  bool open = false, ending = false, occ_last = false;
+  int free_run = 0;
+  CollisionSegment cur;
+  for (int i = first; i <= last; ++i) {
+    const Vec2 a = q.col(i - 1), b = q.col(i);
+    const int samples = std::max(1, static_cast<int>(std::ceil((b - a).norm() / step)));
+    for (int k = 0; k < samples; ++k) {
+      const bool occ = is_blocked(grid, a + (b - a) * (static_cast<double>(k) / samples));
+      if (occ && !open) {
+        // A run that starts at Q_{i-1} itself starts one edge earlier, at a
+        // free point (released EGO moves its guide search's start out instead).
+        open = true;
+        cur.in = k == 0 ? std::max(i - 2, 0) : i - 1;
+      } else if (occ && ending) {
+        ending = false;  // a short free gap: the runs merge
+      } else if (!occ && occ_last && open) {
+        ending = true;
+        free_run = 0;
+        cur.out = i;
+      }
+      if (!occ && ending && ++free_run > kEnoughFree) {
+        segs.push_back(cur);
+        open = ending = false;
+      }
+      occ_last = occ;
+    }
+  }
+  if (open && ending) {
+    segs.push_back(cur);
+  } else if (open) {
+    int j = last + 1;
+    while (j < n && is_blocked(grid, q.col(j))) ++j;
+    if (j < n) {
+      cur.out = j;
+      segs.push_back(cur);
+    } else if (open_run) {
+      *open_run = true;
+    }
+  }
+  return segs;
+}
+
 AnchorPairBuilder::AnchorPairBuilder(AnchorPairParams params) : params_(params) {
   AStarParams ap;
   ap.max_expansions = params_.guide_max_expansions;
@@ -58,11 +109,15 @@ bool AnchorPairBuilder::build(const ControlPoints& q, const OccupancyGrid& grid,
   const int n = static_cast<int>(q.cols());
   if (static_cast<int>(pairs.size()) != n) pairs.assign(n, {});
   int count = 0;
-  const auto segs = find_collision_segments(q, grid, kBsplineDegree, last_checked(n), open_run);
+  const bool edges = !only_new && params_.segmentation == "polygon_edges";
+  const auto segs =
+      edges ? find_edge_segments(q, grid, kBsplineDegree, last_checked(n), 0.5 * grid.resolution(),
+                                 open_run)
+            : find_collision_segments(q, grid, kBsplineDegree, last_checked(n), open_run);
   const bool keep = params_.guide_failure == "keep_pairs";
   bool ok = true;
   for (const auto& s : segs) {
-    if (!pairs_for_segment(q, grid, s, pairs, count, only_new) && !keep) ok = false;
+    if (!pairs_for_segment(q, grid, s, pairs, count, only_new, edges) && !keep) ok = false;
   }
   if (added) *added = count;
   return ok;
@@ -86,11 +141,31 @@ bool intersect_normal_plane(const std::vector<Vec2>& path, const Vec2& qj, const
   return false;
 }
 
+/// EGO's search for that point: from the path's middle towards the sign change.
+bool intersect_middle_first(const std::vector<Vec2>& path, const Vec2& qj, const Vec2& tangent,
+                            Vec2& hit) {
+  int k = static_cast<int>(path.size()) / 2;
+  double val = (path[k] - qj).dot(tangent);
+  for (;;) {
+    const int prev = k;
+    const double prev_val = val;
+    k += val >= 0.0 ? -1 : 1;
+    if (k < 0 || k >= static_cast<int>(path.size())) return false;
+    val = (path[k] - qj).dot(tangent);
+    if (val * prev_val <= 0.0 && (val != 0.0 || prev_val != 0.0)) {
+      const double s = prev_val / (prev_val - val);
+      hit = path[prev] + s * (path[k] - path[prev]);
+      return true;
+    }
+  }
+}
+
 }  // namespace
 
 bool AnchorPairBuilder::pairs_for_segment(const ControlPoints& q, const OccupancyGrid& grid,
                                           const CollisionSegment& seg, AnchorPairs& pairs,
-                                          int& added, const std::vector<char>* only_new) {
+                                          int& added, const std::vector<char>* only_new,
+                                          bool edges) {
   const Cell start = grid.world_to_cell(q.col(seg.in));
   const Cell goal = grid.world_to_cell(q.col(seg.out));
   if (!grid.in_bounds(start) || !grid.in_bounds(goal)) return false;
@@ -102,12 +177,18 @@ bool AnchorPairBuilder::pairs_for_segment(const ControlPoints& q, const Occupanc
 
   const double res = grid.resolution();
   std::vector<char> got(seg.out - seg.in + 1, 0);
-  for (int j = seg.in + 1; j < seg.out; ++j) {
+  // An edge run's ends are paired too, except an end with no neighbour for its tangent.
+  const int lo = edges ? std::max(seg.in, 1) : seg.in + 1;
+  const int hi = edges ? std::min(seg.out, static_cast<int>(q.cols()) - 2) : seg.out - 1;
+  for (int j = lo; j <= hi; ++j) {
     if (only_new && !(*only_new)[j]) continue;
     const Vec2 qj = q.col(j);
     const Vec2 tangent = q.col(j + 1) - q.col(j - 1);
     Vec2 hit;
-    if (tangent.norm() < 1e-9 || !intersect_normal_plane(path, qj, tangent, hit)) continue;
+    if (tangent.norm() < 1e-9) continue;
+    if (!(edges ? intersect_middle_first(path, qj, tangent, hit)
+                : intersect_normal_plane(path, qj, tangent, hit)))
+      continue;
     const Vec2 dir = hit - qj;
     const double len = dir.norm();
     if (len < 1e-9) continue;
@@ -127,13 +208,13 @@ bool AnchorPairBuilder::pairs_for_segment(const ControlPoints& q, const Occupanc
     ++added;
   }
   // Control points without an intersection copy the nearest neighbour's pair.
-  for (int j = seg.in + 1; j < seg.out; ++j) {
+  for (int j = lo; j <= hi; ++j) {
     if (got[j - seg.in] || (only_new && !(*only_new)[j])) continue;
-    for (int d = 1; d < seg.out - seg.in; ++d) {
+    for (int d = 1; d <= hi - lo; ++d) {
       const int cand[2] = {j - d, j + d};
       bool done = false;
       for (int c : cand) {
-        if (c > seg.in && c < seg.out && got[c - seg.in]) {
+        if (c >= lo && c <= hi && got[c - seg.in]) {
           pairs[j].push_back(pairs[c].back());
           ++added;
           done = true;

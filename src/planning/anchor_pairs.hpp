@@ -22,6 +22,13 @@ struct AnchorPairParams {
   // When no guide path is found for a run: "keep_pairs" keeps the pairs of
   // the other runs and goes on (EGO), "fail_plan" fails the plan.
   std::string guide_failure = "fail_plan";
+  // How the first build of a plan finds its runs: "polygon_edges" samples
+  // the control polygon's edges every half cell, merges runs apart by at most
+  // two free samples, gives pairs to the bounding free points too and meets
+  // the guide path middle-first (EGO's initControlPoints); "control_points"
+  // tests the points only and pairs the points strictly inside a run. The
+  // rebound's and the repair's builds test points (as EGO's rebound does).
+  std::string segmentation = "control_points";
   void describe(ParamTable& t);
 };
 
@@ -38,6 +45,17 @@ struct CollisionSegment {
 std::vector<CollisionSegment> find_collision_segments(const ControlPoints& q,
                                                       const OccupancyGrid& grid, int first,
                                                       int last, bool* open_run = nullptr);
+
+/// EGO's runs on the control polygon of Q_{first-1} .. Q_last: each edge
+/// (Q_{i-1}, Q_i) is sampled every `step` m; a run starts at the edge's
+/// first point (the previous edge's when that point is blocked) and ends at
+/// the edge's last point where the samples turn free,
+/// once more than two free samples follow (fewer: the runs merge). A run still
+/// open after Q_last ends at the first free control point (none: dropped,
+/// *open_run set when given).
+std::vector<CollisionSegment> find_edge_segments(const ControlPoints& q, const OccupancyGrid& grid,
+                                                 int first, int last, double step,
+                                                 bool* open_run = nullptr);
 
 /// Builds anchor pairs with a reusable guide-path search.
 class AnchorPairBuilder {
@@ -62,9 +80,11 @@ class AnchorPairBuilder {
   const AnchorPairParams& params() const { return params_; }
 
  private:
+  /// `edges`: a run of find_edge_segments (its ends get pairs too, the
+  /// guide path is met middle-first).
   bool pairs_for_segment(const ControlPoints& q, const OccupancyGrid& grid,
                          const CollisionSegment& seg, AnchorPairs& pairs, int& added,
-                         const std::vector<char>* only_new);
+                         const std::vector<char>* only_new, bool edges);
 
   AnchorPairParams params_;
   AStarSearch search_;

@@ -30,6 +30,9 @@ void ReboundParams::describe(ParamTable& t) {
   t.add("max_collision_doublings", max_collision_doublings,
         "re-solves with lambda_collision doubled after a colliding result (EGO: 3)", 0, 100);
   t.add("max_reallocations", max_reallocations, "time-reallocation rounds per plan", 0, 100);
+  t.add("reallocation", reallocation,
+        "time reallocation: uniform stretch of every interval with the sampled peak speed, or EGO's "
+        "per-axis hull check and lengthenTime (EGO: released)", {"uniform", "released"});
   t.add("realloc_tolerance", realloc_tolerance,
         "relative excess over v_max/a_max that triggers time reallocation (EGO: 0.05)", 0, 10);
   t.add("collision_sample_step", collision_sample_step,
@@ -198,6 +201,7 @@ ReboundResult ReboundOptimizer::optimize(UniformBspline& spline, const ReboundPr
   tp.v_max = problem.v_max;
   tp.a_max = problem.a_max;
   tp.tolerance = params_.realloc_tolerance;
+  tp.form = params_.reallocation;
   const TrajectoryPoint start = spline.sample(t0);
   BoundaryDerivatives bd;
   bd.start_vel = start.v;

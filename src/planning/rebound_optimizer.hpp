@@ -30,6 +30,7 @@ struct ReboundParams {
   bool use_risk = false;              // Jr on (ranav) or off (ego, ranav-rastar)
   int max_collision_doublings = 3;    // re-solves with lambda_collision doubled after a colliding result
   int max_reallocations = 3;          // time-reallocation + refine rounds per plan
+  std::string reallocation = "uniform";  // "released": EGO's per-axis check and lengthenTime (TimeReallocationParams::form)
   double realloc_tolerance = 0.05;    // relative excess over v_max/a_max that triggers reallocation
   double collision_sample_step = 0.05;  // m between samples of the back-end's collision check
   // When the iterate is tested for new obstacles: "released" as EGO (after

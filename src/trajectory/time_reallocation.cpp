@@ -7,8 +7,100 @@
 
 namespace ranav {
 
+Vec2 NonUniformBspline::position(double t) const {
+  constexpr int p = kBsplineDegree;
+  const int m = static_cast<int>(knots.size()) - 1;
+  t = std::clamp(t, start_time(), end_time());
+  // The span [u_k, u_k+1) holding t, k in [p, m - p - 1].
+  const auto it = std::upper_bound(knots.begin() + p, knots.begin() + (m - p), t);
+  const int k = std::clamp(static_cast<int>(it - knots.begin()) - 1, p, m - p - 1);
+  Vec2 d[p + 1];
+  for (int j = 0; j <= p; ++j) d[j] = q.col(j + k - p);
+  for (int r = 1; r <= p; ++r)
+    for (int j = p; j >= r; --j) {
+      const double lo = knots[j + k - p], hi = knots[j + 1 + k - r];
+      const double alpha = hi > lo ? (t - lo) / (hi - lo) : 0.0;
+      d[j] = (1.0 - alpha) * d[j - 1] + alpha * d[j];
+    }
+  return d[p];
+}
+
+NonUniformBspline lengthen_time(const UniformBspline& spline, double ratio) {
+  NonUniformBspline out;
+  out.q = spline.control_points();
+  const int n = spline.num_control_points();
+  const int m = n + kBsplineDegree;  // the last knot's index
+  out.knots.resize(m + 1);
+  for (int i = 0; i <= m; ++i)
+    out.knots[i] = spline.start_time() + (i - kBsplineDegree) * spline.ts();
+  const int num1 = 5, num2 = m - 5;
+  if (num2 <= num1) return out;
+  const double delta = (ratio - 1.0) * (out.knots[num2] - out.knots[num1]);
+  const double inc = delta / (num2 - num1);
+  for (int i = num1 + 1; i <= num2; ++i) out.knots[i] += (i - num1) * inc;
+  for (int i = num2 + 1; i <= m; ++i) out.knots[i] += delta;
+  return out;
+}
+
+double hull_feasibility_ratio(const UniformBspline& spline, const TimeReallocationParams& params) {
+  const double v_lim = params.v_max * (1.0 + params.tolerance) + 1e-4;
+  const double a_lim = params.a_max * (1.0 + params.tolerance) + 1e-4;
+  // EGO starts both maxima at -1: a limit nobody exceeds contributes
+  // max(-1 / v_max, sqrt(1 / a_max)) to the ratio, as released.
+  double v_worst = -1.0, a_worst = -1.0;
+  bool feasible = true;
+  const ControlPoints v = spline.velocity_control_points();
+  for (int i = 0; i < v.cols(); ++i)
+    if (v.col(i).cwiseAbs().maxCoeff() > v_lim) {
+      feasible = false;
+      v_worst = std::max(v_worst, v.col(i).cwiseAbs().maxCoeff());
+    }
+  const ControlPoints a = spline.acceleration_control_points();
+  for (int i = 0; i < a.cols(); ++i)
+    if (a.col(i).cwiseAbs().maxCoeff() > a_lim) {
+      feasible = false;
+      a_worst = std::max(a_worst, a.col(i).cwiseAbs().maxCoeff());
+    }
+  if (feasible) return 1.0;
+  return std::max(v_worst / params.v_max, std::sqrt(std::abs(a_worst) / params.a_max));
+}
+
+namespace {
+
+/// The released form: EGO's checkFeasibility, lengthenTime and resample.
+TimeReallocation reallocate_released(UniformBspline& spline, const TimeReallocationParams& params,
+                                     const BoundaryDerivatives* boundary) {
+  TimeReallocation out;
+  out.v_peak = spline.max_velocity_hull();
+  out.a_peak = spline.max_acceleration_hull();
+  const double ratio = hull_feasibility_ratio(spline, params);
+  if (ratio <= 1.0) return out;
+  out.ratio = ratio;
+  out.stretched = true;
+  const NonUniformBspline longer = lengthen_time(spline, ratio);
+  const int segments = spline.num_segments();
+  const double dt = (longer.end_time() - longer.start_time()) / segments;
+  std::vector<Vec2> points;
+  for (int k = 0; k <= segments; ++k) points.push_back(longer.position(longer.start_time() + k * dt));
+  BoundaryDerivatives bd;
+  if (boundary) {
+    bd = *boundary;
+  } else {
+    bd.start_vel = spline.velocity(spline.start_time()) / ratio;
+    bd.end_vel = spline.velocity(spline.end_time()) / ratio;
+    bd.start_acc = spline.acceleration(spline.start_time()) / (ratio * ratio);
+    bd.end_acc = spline.acceleration(spline.end_time()) / (ratio * ratio);
+  }
+  spline = fit_uniform_bspline(points, bd.start_vel, bd.end_vel, bd.start_acc, bd.end_acc, dt,
+                               spline.start_time());
+  return out;
+}
+
+}  // namespace
+
 TimeReallocation reallocate_time(UniformBspline& spline, const TimeReallocationParams& params,
                                  const BoundaryDerivatives* boundary) {
+  if (params.form == "released") return reallocate_released(spline, params, boundary);
   TimeReallocation out;
   out.v_peak = spline.max_velocity(params.samples_per_segment);
   out.a_peak = spline.max_acceleration();

@@ -1,7 +1,13 @@
 // Time reallocation of EGO-Planner's refinement step: when the spline exceeds
-// its velocity or acceleration limit, every knot interval is stretched and
-// the spline is resampled.
+// its velocity or acceleration limit, the knot intervals are stretched and
+// the spline is resampled. Two forms: "uniform" (every interval, peak speed
+// sampled on the curve) and "released" (EGO's checkFeasibility on the
+// per-axis control hull, then its lengthenTime, which keeps the first knots
+// and stretches the interior, and a resample at a uniform interval).
 #pragma once
+#include <string>
+#include <vector>
+
 #include "common/params.hpp"
 #include "trajectory/uniform_bspline.hpp"
 
@@ -13,12 +19,15 @@ struct TimeReallocationParams {
   double a_max = 3.0;              // m/s^2
   double tolerance = 0.05;         // stretch only beyond (1 + tolerance) x limit
   int samples_per_segment = 16;    // speed samples per segment before refining
+  std::string form = "uniform";    // "uniform" or "released" (EGO's per-axis hull, lengthenTime)
   void describe(ParamTable& t) {
     t.add("v_max", v_max, "velocity limit [m/s]", 1e-6, 1e3);
     t.add("a_max", a_max, "acceleration limit [m/s^2]", 1e-6, 1e4);
     t.add("tolerance", tolerance, "relative excess over a limit that triggers reallocation", 0, 10);
     t.add("samples_per_segment", samples_per_segment,
           "speed samples per segment for the peak-speed search", 1, 1000);
+    t.add("form", form, "uniform stretch, or EGO's per-axis check and non-uniform lengthening",
+          {"uniform", "released"});
   }
 };
 
@@ -47,5 +56,25 @@ struct TimeReallocation {
 /// values the result may exceed again: the caller repeats.
 TimeReallocation reallocate_time(UniformBspline& spline, const TimeReallocationParams& params,
                                  const BoundaryDerivatives* boundary = nullptr);
+
+/// A cubic B-spline on a general knot vector (EGO's knots u_i, of which
+/// u_3 .. u_{N} span the curve), for the lengthened spline of the released form.
+struct NonUniformBspline {
+  ControlPoints q;
+  std::vector<double> knots;  // N + 4 values, non-decreasing
+  double start_time() const { return knots[kBsplineDegree]; }
+  double end_time() const { return knots[knots.size() - 1 - kBsplineDegree]; }
+  /// de Boor's evaluation at t, clamped to the curve's time range.
+  Vec2 position(double t) const;
+};
+
+/// EGO's lengthenTime: knots 0..5 stay, knots 6..N-2 move by (i - 5) x the
+/// stretch of the interior, the rest by all of it, so that the interior
+/// u_5 .. u_{N-2} lasts `ratio` times longer.
+NonUniformBspline lengthen_time(const UniformBspline& spline, double ratio);
+
+/// EGO's checkFeasibility: the ratio from the per-axis velocity and
+/// acceleration control points exceeding limit x (1 + tolerance); 1 when none does.
+double hull_feasibility_ratio(const UniformBspline& spline, const TimeReallocationParams& params);
 
 }  // namespace ranav

@@ -79,3 +79,48 @@ TEST_CASE("a run without a guide path fails the plan, or keeps the other runs' p
   CHECK(near_disc > 0);
   CHECK(near_ring == 0);
 }
+
+TEST_CASE("EGO's edge segmentation finds an obstacle between control points and merges close runs",
+          "[planning][anchors]") {
+  const UniformBspline s = test::straight_spline(12.0);
+  const ControlPoints& q = s.control_points();
+  // A thin wall at x = 5.0 .. 5.1 that no control point lands in (they sit at
+  // multiples of about 0.4 m, none in the wall).
+  OccupancyGrid wall(400, 200, 0.1, Vec2(-5, -10), 0);
+  for (int y = 0; y < wall.height(); ++y) wall(100, y) = 0;
+  for (int y = 80; y < 120; ++y) wall(100, y) = 1;  // x in [5.0, 5.1), y in [-2, 2)
+  int inside = 0;
+  for (int i = 0; i < q.cols(); ++i) inside += is_blocked(wall, q.col(i)) ? 1 : 0;
+  REQUIRE(inside == 0);
+  CHECK(find_collision_segments(q, wall, kBsplineDegree, static_cast<int>(q.cols()) - 4).empty());
+  const auto segs = find_edge_segments(q, wall, kBsplineDegree, static_cast<int>(q.cols()) - 4, 0.05);
+  REQUIRE(segs.size() == 1);
+  CHECK(q(0, segs[0].in) < 5.0);
+  CHECK(q(0, segs[0].out) > 5.1);
+  CHECK(segs[0].out - segs[0].in == 1);
+  // A second wall one cell behind the first, sampled every cell: at most two
+  // free samples between them, one run.
+  OccupancyGrid two = wall;
+  for (int y = 80; y < 120; ++y) two(102, y) = 1;  // x in [5.2, 5.3)
+  CHECK(find_edge_segments(q, two, kBsplineDegree, static_cast<int>(q.cols()) - 4, 0.1).size() == 1);
+  // Far apart (1.4 m of free samples): two runs.
+  OccupancyGrid apart = wall;
+  for (int y = 80; y < 120; ++y) apart(115, y) = 1;  // x in [6.5, 6.6)
+  CHECK(find_edge_segments(q, apart, kBsplineDegree, static_cast<int>(q.cols()) - 4, 0.1).size() == 2);
+  // Round a disc, the run's bounding free points get pairs too (the points
+  // without their own intersection copy a neighbour's); by points they get none.
+  const OccupancyGrid disc = test::disc_grid(Vec2(5.0, 0.3), 1.0);
+  const auto runs = find_edge_segments(q, disc, kBsplineDegree, static_cast<int>(q.cols()) - 4, 0.05);
+  REQUIRE(runs.size() == 1);
+  CHECK_FALSE(is_blocked(disc, q.col(runs[0].in)));
+  CHECK_FALSE(is_blocked(disc, q.col(runs[0].out)));
+  AnchorPairParams ap;
+  ap.check_fraction = 1.0;
+  AnchorPairs by_points, by_edges;
+  REQUIRE(AnchorPairBuilder(ap).build(q, disc, by_points));
+  ap.segmentation = "polygon_edges";
+  REQUIRE(AnchorPairBuilder(ap).build(q, disc, by_edges));
+  for (int j = runs[0].in; j <= runs[0].out; ++j) CHECK(by_edges[j].size() == 1);
+  CHECK(by_points[runs[0].in].empty());
+  CHECK(by_points[runs[0].out].empty());
+}
