@@ -35,6 +35,9 @@ void FsmParams::describe(ParamTable& t) {
         "state (EGO: retry)", {"retry", "restart"});
   t.add("fresh_start_acceleration", fresh_start_acceleration,
         "start acceleration of a fresh plan (EGO: zero)", {"zero", "measured"});
+  t.add("target_velocity", target_velocity,
+        "the local target's velocity: from EGO's minimum-snap global reference, or v_max along the "
+        "start-goal line (EGO: global_reference)", {"global_reference", "v_max"});
 }
 
 const char* to_string(FsmState s) {
@@ -77,6 +80,18 @@ void LocalPlanner::reset(const RobotState& start, const Vec2& goal, const RobotL
   best_goal_time_ = start.t;
   consecutive_failures_ = 0;
   gen_failed_last_ = false;
+  global_.reset();
+  if (params_.fsm.target_velocity == "global_reference") global_.emplace(start.p, goal, limits.v_max);
+}
+
+Vec2 LocalPlanner::target_velocity(const Vec2& target) const {
+  const double brake = limits_.v_max * limits_.v_max / (2.0 * limits_.a_max);
+  if ((goal_ - target).norm() < brake) return Vec2::Zero();
+  if (!global_) return (goal_ - start_).normalized() * limits_.v_max;
+  // EGO walks its reference in steps of horizon / 20 / v_max.
+  const double step = params_.fsm.planning_horizon / 20.0 / limits_.v_max;
+  const Vec2 u = (goal_ - start_).normalized();
+  return global_->velocity_at_distance((target - start_).dot(u), step);
 }
 
 Vec2 LocalPlanner::local_target(const Vec2& p) const {
@@ -130,9 +145,7 @@ bool LocalPlanner::make_plan(double t, const TrajectoryPoint& start, bool replan
 bool LocalPlanner::make_plan_once(double t, const TrajectoryPoint& start, bool replan, std::string& why,
                                   const std::optional<Vec2>& via) {
   const Vec2 target = local_target(start.p);
-  Vec2 target_vel = Vec2::Zero();
-  const double brake = limits_.v_max * limits_.v_max / (2.0 * limits_.a_max);
-  if ((goal_ - target).norm() >= brake) target_vel = (goal_ - start_).normalized() * limits_.v_max;
+  const Vec2 target_vel = target_velocity(target);
 
   FrontEndRequest req;
   req.t0 = t;

@@ -22,6 +22,7 @@
 
 #include "common/params.hpp"
 #include "planning/front_end.hpp"
+#include "planning/global_reference.hpp"
 #include "planning/planner.hpp"
 #include "planning/rebound_optimizer.hpp"
 #include "planning/safety_check.hpp"
@@ -53,6 +54,10 @@ struct FsmParams {
   std::string failed_replan = "restart";
   // Start acceleration of a fresh plan: "zero" (EGO) or the "measured" one.
   std::string fresh_start_acceleration = "measured";
+  // The local target's velocity away from the goal: "global_reference", the
+  // speed of EGO's minimum-snap global reference where it reaches the target
+  // (EGO), or "v_max" along the start-goal line.
+  std::string target_velocity = "v_max";
   void describe(ParamTable& t);
 };
 
@@ -113,6 +118,8 @@ class LocalPlanner : public Planner {
   /// A replan from traj_ at t, and the state it leaves the FSM in (EXEC_TRAJ,
   /// or after a failure REPLAN_TRAJ to retry or GEN_NEW_TRAJ to restart).
   bool replan_current(double t, std::string& why);
+  /// The local target's velocity (zero within braking distance of the goal).
+  Vec2 target_velocity(const Vec2& target) const;
   /// EGO's random intermediate point for a retried fresh plan from `start`.
   Vec2 random_via(const Vec2& start);
   PlanResult ok();
@@ -126,6 +133,7 @@ class LocalPlanner : public Planner {
   std::unique_ptr<PlannerBelief> belief_;
   RobotLimits limits_;
   Vec2 start_ = Vec2::Zero(), goal_ = Vec2::Zero();
+  std::optional<GlobalReference> global_;  // EGO's global reference, made at reset
   FsmState state_ = FsmState::Init;
   TrajectoryPtr traj_;
   Vec2 traj_start_pos_ = Vec2::Zero();
