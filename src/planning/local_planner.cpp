@@ -72,6 +72,7 @@ void LocalPlanner::reset(const RobotState& start, const Vec2& goal, const RobotL
   start_ = start.p;
   goal_ = goal;
   belief_ = std::make_unique<PlannerBelief>(params_.belief, variant_.semantic, limits.radius, rng_.child("label_noise"));
+  snapshot_.reset();
   state_ = FsmState::WaitTarget;  // INIT ends once the trial has given the goal
   traj_.reset();
   last_scan_t_ = -1.0;
@@ -156,9 +157,11 @@ bool LocalPlanner::make_plan_once(double t, const TrajectoryPoint& start, bool r
   req.via = via;
   req.v_max = limits_.v_max;
   req.a_max = limits_.a_max;
-  std::optional<RiskSnapshot> snap;
+  std::optional<RiskSnapshot> previous = std::move(snapshot_);
+  snapshot_.reset();
+  std::optional<RiskSnapshot>& snap = snapshot_;
   if (front_end_->needs_risk() || variant_.risk_term) {
-    snap = belief_->risk_snapshot(start.p, target);
+    snap = belief_->risk_snapshot(start.p, target, previous ? &*previous : nullptr);
     req.risk = &*snap;
   }
   std::optional<UniformBspline> spline = front_end_->initial_trajectory(req);

@@ -131,6 +131,9 @@ class LocalPlanner : public Planner {
   std::unique_ptr<FrontEnd> front_end_;
   std::unique_ptr<ReboundOptimizer> back_end_;
   std::unique_ptr<PlannerBelief> belief_;
+  // The risk snapshot of the last plan, which the next one reuses when the
+  // sources and the window are the same (PlannerBelief::risk_snapshot).
+  std::optional<RiskSnapshot> snapshot_;
   RobotLimits limits_;
   Vec2 start_ = Vec2::Zero(), goal_ = Vec2::Zero();
   std::optional<GlobalReference> global_;  // EGO's global reference, made at reset

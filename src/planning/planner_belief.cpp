@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "planning/rebound_optimizer.hpp"
 
@@ -76,7 +77,26 @@ RiskSource risk_source_of(const PerceivedObject& o) {
   return s;
 }
 
-RiskSnapshot PlannerBelief::risk_snapshot(const Vec2& a, const Vec2& b) const {
+namespace {
+
+// True when `raster` is a w x h raster at `origin` whose sources are
+// `sources`, in order and bit for bit: its cells hold what a new one would.
+bool same_raster(const RiskGridMap& raster, int w, int h, double resolution, const Vec2& origin,
+                 const std::vector<RiskSource>& sources) {
+  const double raster_resolution = raster.resolution();
+  if (raster.width() != w || raster.height() != h || !raster.lazy() ||
+      std::memcmp(&raster.origin(), &origin, sizeof origin) != 0 ||
+      std::memcmp(&raster_resolution, &resolution, sizeof resolution) != 0 ||
+      raster.id_count() != static_cast<int>(sources.size()))
+    return false;
+  for (int id = 0; id < raster.id_count(); ++id)
+    if (!raster.alive(id) || !same_bits(raster.source(id), sources[id])) return false;
+  return true;
+}
+
+}  // namespace
+
+RiskSnapshot PlannerBelief::risk_snapshot(const Vec2& a, const Vec2& b, RiskSnapshot* previous) const {
   RiskSnapshot snap;
   const OccupancyGrid& g = map_.grid();
   const double m = params_.risk_margin_m;
@@ -91,13 +111,6 @@ RiskSnapshot PlannerBelief::risk_snapshot(const Vec2& a, const Vec2& b) const {
   snap.occupancy = OccupancyGrid(w, h, g.resolution(), origin, 0);
   for (int y = 0; y < h; ++y)
     std::copy_n(g.data().begin() + g.index(lo.x, lo.y + y), w, snap.occupancy.data().begin() + snap.occupancy.index(0, y));
-  RiskParams rp = params_.risk;
-  rp.resolution = g.resolution();
-  snap.risk = RiskGridMap(w, h, g.resolution(), origin, rp);
-  // The search and the initialisation read a fraction of the window.
-  snap.risk.set_lazy();
-  // All sources rasterised at once: the same sums in the same order as adding
-  // them one by one, without recomputing the cells where their windows overlap.
   std::vector<RiskSource> sources;
   for (const PerceivedObject& o : objects()) {
     sources.push_back(risk_source_of(o));
@@ -118,6 +131,17 @@ RiskSnapshot PlannerBelief::risk_snapshot(const Vec2& a, const Vec2& b) const {
       sources.push_back(s);
     }
   }
+  if (previous && same_raster(previous->risk, w, h, g.resolution(), origin, sources)) {
+    snap.risk = std::move(previous->risk);
+    return snap;
+  }
+  RiskParams rp = params_.risk;
+  rp.resolution = g.resolution();
+  snap.risk = RiskGridMap(w, h, g.resolution(), origin, rp);
+  // The search and the initialisation read a fraction of the window.
+  snap.risk.set_lazy();
+  // All sources rasterised at once: the same sums in the same order as adding
+  // them one by one, without recomputing the cells where their windows overlap.
   snap.risk.add_sources(sources);
   return snap;
 }

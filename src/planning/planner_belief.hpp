@@ -68,8 +68,13 @@ class PlannerBelief {
   /// Perceived objects (empty without the semantic part).
   const std::vector<PerceivedObject>& objects() const;
   /// Rasterises the risk over the box around `a` and `b` (plus the margin).
-  /// Needs the semantic part.
-  RiskSnapshot risk_snapshot(const Vec2& a, const Vec2& b) const;
+  /// Needs the semantic part. `previous`, when given, is the snapshot of the
+  /// last plan: when its raster has this one's cells and the same sources bit
+  /// for bit (a retry on the same scan), that raster is moved into the new
+  /// snapshot with the cells it has computed, which are the values a new
+  /// raster would compute, instead of computing them again. `previous` must
+  /// come from this belief (the same risk parameters).
+  RiskSnapshot risk_snapshot(const Vec2& a, const Vec2& b, RiskSnapshot* previous = nullptr) const;
 
  private:
   PlannerBeliefParams params_;

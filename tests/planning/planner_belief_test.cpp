@@ -2,6 +2,8 @@
 // a standing person (Type III) weighs more than a tree (Type I).
 #include <catch2/catch.hpp>
 
+#include <cstring>
+
 #include "local_planner_test_util.hpp"
 #include "planning/front_end.hpp"
 #include "planning/local_planner.hpp"
@@ -54,4 +56,52 @@ TEST_CASE("the R-A* front end passes a person farther than a tree", "[planning][
   INFO("front-end clearance: person " << clearance[0] << " tree " << clearance[1]);
   CHECK(clearance[0] > clearance[1] + 0.1);
   WARN("front-end clearance: person " << clearance[0] << " tree " << clearance[1]);
+}
+
+namespace {
+
+// True when the two rasters hold the same bits in every cell (risk and gradient).
+bool same_cells(const RiskGridMap& a, const RiskGridMap& b) {
+  const Grid2D<RiskSample>& x = a.samples();
+  const Grid2D<RiskSample>& y = b.samples();
+  if (x.size() != y.size()) return false;
+  for (size_t i = 0; i < x.size(); ++i) {
+    const RiskSample& p = x.at_index(i);
+    const RiskSample& q = y.at_index(i);
+    if (std::memcmp(&p.risk, &q.risk, sizeof p.risk) != 0 ||
+        std::memcmp(&p.gradient, &q.gradient, sizeof p.gradient) != 0)
+      return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("a plan on the same scan reuses the last raster bit for bit; a source that moved is computed anew",
+          "[planning][world]") {
+  PlannerBelief w(PlannerBeliefParams(), true, 0.2);
+  const Vec2 a(0, 0), b(10, 0);
+  for (int k = 0; k < 5; ++k) w.update(test::disc_scan(0.1 * k, a, Vec2(6.0, 0.2), 0.3, SemanticClass::Person));
+  REQUIRE(w.objects().size() == 1);
+
+  RiskSnapshot last = w.risk_snapshot(a, b);
+  const Vec2 probe(6.0, -0.8);
+  const double read = last.risk.risk_at(probe);  // some cells computed, the rest still lazy
+  CHECK(read > 0.0);
+  RiskSnapshot again = w.risk_snapshot(a, b, &last);
+  CHECK(same_cells(again.risk, w.risk_snapshot(a, b).risk));
+
+  // Another window: nothing of the last raster is taken.
+  const RiskSnapshot shorter = w.risk_snapshot(a, Vec2(2, 0), &again);
+  REQUIRE(shorter.risk.width() < again.risk.width());
+  CHECK(same_cells(shorter.risk, w.risk_snapshot(a, Vec2(2, 0)).risk));
+
+  // The person steps aside: the cells computed for its old place must not be reused.
+  for (int k = 5; k < 10; ++k) w.update(test::disc_scan(0.1 * k, a, Vec2(6.0, 0.8), 0.3, SemanticClass::Person));
+  REQUIRE(w.objects().size() == 1);
+  const RiskSnapshot moved = w.risk_snapshot(a, b, &again);
+  const RiskSnapshot fresh = w.risk_snapshot(a, b);
+  CHECK(same_cells(moved.risk, fresh.risk));
+  CHECK(again.risk.risk_at(probe) == read);  // what a stale reuse would have read
+  CHECK(moved.risk.risk_at(probe) < read);
 }
