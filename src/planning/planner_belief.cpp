@@ -131,9 +131,14 @@ RiskSnapshot PlannerBelief::risk_snapshot(const Vec2& a, const Vec2& b, RiskSnap
       sources.push_back(s);
     }
   }
-  if (previous && same_raster(previous->risk, w, h, g.resolution(), origin, sources)) {
-    snap.risk = std::move(previous->risk);
-    return snap;
+  if (previous) {
+    if (same_raster(previous->risk, w, h, g.resolution(), origin, sources)) {
+      snap.risk = std::move(previous->risk);
+      return snap;
+    }
+    // Freed before the new raster takes as much memory: kept alive, it gave
+    // every new raster fresh pages (about 50 us a plan on the paper scenes).
+    previous->risk = RiskGridMap();
   }
   RiskParams rp = params_.risk;
   rp.resolution = g.resolution();

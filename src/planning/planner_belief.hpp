@@ -72,8 +72,9 @@ class PlannerBelief {
   /// last plan: when its raster has this one's cells and the same sources bit
   /// for bit (a retry on the same scan), that raster is moved into the new
   /// snapshot with the cells it has computed, which are the values a new
-  /// raster would compute, instead of computing them again. `previous` must
-  /// come from this belief (the same risk parameters).
+  /// raster would compute, instead of computing them again; otherwise that
+  /// raster is freed first. `previous` must come from this belief (the same
+  /// risk parameters); its raster is spent either way.
   RiskSnapshot risk_snapshot(const Vec2& a, const Vec2& b, RiskSnapshot* previous = nullptr) const;
 
  private:

@@ -92,14 +92,16 @@ TEST_CASE("a plan on the same scan reuses the last raster bit for bit; a source 
   CHECK(same_cells(again.risk, w.risk_snapshot(a, b).risk));
 
   // Another window: nothing of the last raster is taken.
-  const RiskSnapshot shorter = w.risk_snapshot(a, Vec2(2, 0), &again);
+  RiskSnapshot spent = again;  // risk_snapshot takes or frees the raster of `previous`
+  const RiskSnapshot shorter = w.risk_snapshot(a, Vec2(2, 0), &spent);
   REQUIRE(shorter.risk.width() < again.risk.width());
   CHECK(same_cells(shorter.risk, w.risk_snapshot(a, Vec2(2, 0)).risk));
 
   // The person steps aside: the cells computed for its old place must not be reused.
   for (int k = 5; k < 10; ++k) w.update(test::disc_scan(0.1 * k, a, Vec2(6.0, 0.8), 0.3, SemanticClass::Person));
   REQUIRE(w.objects().size() == 1);
-  const RiskSnapshot moved = w.risk_snapshot(a, b, &again);
+  spent = again;
+  const RiskSnapshot moved = w.risk_snapshot(a, b, &spent);
   const RiskSnapshot fresh = w.risk_snapshot(a, b);
   CHECK(same_cells(moved.risk, fresh.risk));
   CHECK(again.risk.risk_at(probe) == read);  // what a stale reuse would have read
