@@ -134,6 +134,9 @@ RiskSnapshot PlannerBelief::risk_snapshot(const Vec2& a, const Vec2& b, RiskSnap
   if (previous) {
     if (same_raster(previous->risk, w, h, g.resolution(), origin, sources)) {
       snap.risk = std::move(previous->risk);
+      // A moved-from map keeps its size but not its cells: emptied, a caller
+      // that passes `previous` again gets a new raster, not that husk.
+      previous->risk = RiskGridMap();
       return snap;
     }
     // Freed before the new raster takes as much memory: kept alive, it gave

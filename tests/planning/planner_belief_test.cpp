@@ -107,3 +107,19 @@ TEST_CASE("a plan on the same scan reuses the last raster bit for bit; a source 
   CHECK(again.risk.risk_at(probe) == read);  // what a stale reuse would have read
   CHECK(moved.risk.risk_at(probe) < read);
 }
+
+TEST_CASE("a snapshot whose raster was taken can be passed again, also when there are no sources", "[planning][world]") {
+  PlannerBelief w(PlannerBeliefParams(), true, 0.2);
+  for (int k = 0; k < 3; ++k)
+    w.update(test::disc_scan(0.1 * k, Vec2(0, 0), Vec2(50.0, 0.0), 0.3, SemanticClass::Person));  // out of range
+  REQUIRE(w.objects().empty());
+  const Vec2 a(0, 0), b(5, 0);
+  RiskSnapshot last = w.risk_snapshot(a, b);
+  const RiskSnapshot taken = w.risk_snapshot(a, b, &last);  // same (empty) sources: the raster is taken
+  const RiskSnapshot again = w.risk_snapshot(a, b, &last);  // `last` is spent now
+  const RiskSnapshot fresh = w.risk_snapshot(a, b);
+  REQUIRE(again.risk.width() == fresh.risk.width());
+  REQUIRE(again.risk.height() == fresh.risk.height());
+  CHECK(same_cells(again.risk, fresh.risk));
+  CHECK(same_cells(taken.risk, fresh.risk));
+}
