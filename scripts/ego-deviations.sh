@@ -1,51 +1,86 @@
 #!/usr/bin/env bash
-# The measured effect of each remaining difference between our `ego` and
-# the released EGO-Planner that a parameter can switch (docs/deviations.md,
+# The measured effect of each difference between our local planners and the
+# released EGO-Planner that a parameter can switch (docs/deviations.md,
 # "EGO-Planner: what differs from the released code"): both paper scenes,
 # 40 trials, seed 1, one change at a time from the default configuration
-# (the `quadrotor` reaction preset included). Prints a Markdown table of
-# successes out of 40 per scene; deterministic, so a rerun on the same
-# build prints the same table.
-#   scripts/ego-deviations.sh [JOBS]
+# (the released behaviour and the `quadrotor` reaction preset). The first
+# rows put one released behaviour back to this project's former choice, the
+# later ones change what stays different from the released code. Prints a
+# Markdown table of successes out of 40 per planner and scene;
+# deterministic, so a rerun on the same build prints the same table.
+#   scripts/ego-deviations.sh [JOBS] [PLANNERS]   (PLANNERS: comma list, default ego,ranav)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=${1:-$(nproc 2>/dev/null || echo 2)}
+planners=${2:-ego,ranav}
 out=$(mktemp -d /tmp/ranav-ego-deviations.XXXXXX)
 trap 'rm -rf "$out"' EXIT
 
-# name | what it puts back to the released behaviour | --set lines (space separated)
+# name | what changes from the default | planner keys (set for every planner) | other --set lines
 variants=(
-  "default|none (our ego as committed)|"
-  "pair_memory|no anchor-pair memory across replans|planner.ego.pair_memory=false"
-  "inflation|inflation without the robot radius (released: point robot, 0.099 m)|planner.ego.inflate_by_robot_radius=false"
-  "box|map box of +-5.5 m cleared per cloud (released)|planner.ego.map_ego_box_half_m=5.5"
-  "doublings|3 collision-repair solves, lambda_c up to 2 (released)|planner.ego.max_collision_doublings=2"
-  "reallocation|one time-reallocation round (released: one, non-uniform; ours stays uniform)|planner.ego.max_reallocations=1"
-  "give_up|no 10 s give-up (released has none)|planner.ego.give_up_after_s=1000000"
-  "fov|the released simulator's 120 deg sensor cone|sensor.fov_deg=120"
-  "rate|the released simulator's 12 Hz clouds|sensor.rate_hz=12"
-  "ideal|the ideal plant (robot.reaction=ideal)|robot.reaction=ideal"
+  "default|none (the released behaviour, as committed)||"
+  "attempts|one replan attempt instead of three|replan_attempts=1|"
+  "restart|a failed replan plans afresh from the robot's state|failed_replan=restart|"
+  "acc|a fresh plan starts from the measured acceleration|fresh_start_acceleration=measured|"
+  "remainder|no safety check of the last third|safety_check_remainder=false|"
+  "outside|outside the map is free for the safety check|safety_outside_map_blocked=false|"
+  "braking|no safety check while braking|safety_in_every_state=false|"
+  "trigger|rebound test at every evaluation|rebound_trigger=every_evaluation|"
+  "segmentation|runs of control points, not polygon edges|segmentation=control_points|"
+  "guide|a missing guide path fails the plan|guide_failure=fail_plan|"
+  "doublings|four repair solves, lambda_c up to 4|max_collision_doublings=3|"
+  "uniform|time stretched uniformly, not by lengthenTime|reallocation_stretch=uniform|"
+  "rounds|three reallocation rounds|max_reallocations=3|"
+  "target|v_max at the local target|target_velocity=v_max|"
+  "memory|anchor-pair memory across replans|pair_memory=true|"
+  "former|all of the above: this project's former choices|replan_attempts=1 failed_replan=restart fresh_start_acceleration=measured safety_check_remainder=false safety_outside_map_blocked=false safety_in_every_state=false rebound_trigger=every_evaluation segmentation=control_points guide_failure=fail_plan max_collision_doublings=3 reallocation_stretch=uniform max_reallocations=3 target_velocity=v_max pair_memory=true|"
+  "hull|EGO's per-axis hull test for reallocation (released)|reallocation_check=hull_per_axis|"
+  "inflation|inflation without the robot radius (released: point robot, 0.099 m)|inflate_by_robot_radius=false|"
+  "box|map box of +-5.5 m cleared per cloud (released)|map_ego_box_half_m=5.5|"
+  "give_up|no 10 s give-up (released has none)|give_up_after_s=1000000|"
+  "fov|the released simulator's 120 deg sensor cone||sensor.fov_deg=120"
+  "rate|the released simulator's 12 Hz clouds||sensor.rate_hz=12"
+  "ideal|the ideal plant||robot.reaction=ideal"
 )
 
-echo "| what is put back to the released behaviour | \`--set\` | scene1_urban | scene2_outdoor |"
-echo "|---|---|---:|---:|"
+IFS=',' read -r -a plist <<< "$planners"
+header="| what changes from the default | \`--set\` (per planner) |"
+rule="|---|---|"
+for p in "${plist[@]}"; do header+=" \`$p\` scene1 | \`$p\` scene2 |"; rule+="---:|---:|"; done
+echo "$header"
+echo "$rule"
 for v in "${variants[@]}"; do
-  IFS='|' read -r name what sets <<< "$v"
+  IFS='|' read -r name what keys sets <<< "$v"
   args=()
+  for p in "${plist[@]}"; do
+    for k in $keys; do
+      # A key a planner does not have (map_ego_box_half_m is ego's) is skipped for it.
+      if [[ "$k" == map_ego_box_half_m=* && "$p" != ego ]]; then continue; fi
+      args+=(--set "planner.$p.$k")
+    done
+  done
   for s in $sets; do args+=(--set "$s"); done
-  build/ranav bench --scenarios scenarios/scene1_urban.json,scenarios/scene2_outdoor.json --planners ego \
-    --trials 40 --jobs "$jobs" "${args[@]}" --out "$out/$name" > "$out/$name.log" 2>&1 ||
-    { cat "$out/$name.log"; exit 1; }
-  counts=$(python3 - "$out/$name/trials.jsonl" <<'EOF'
+  build/ranav bench --scenarios scenarios/scene1_urban.json,scenarios/scene2_outdoor.json \
+    --planners "$planners" --trials 40 --jobs "$jobs" "${args[@]}" --out "$out/$name" \
+    > "$out/$name.log" 2>&1 || { cat "$out/$name.log"; exit 1; }
+  counts=$(python3 - "$out/$name/trials.jsonl" "$planners" <<'PY'
 import json, sys
 ok = {}
 for line in open(sys.argv[1]):
     r = json.loads(line)
-    ok.setdefault(r["scenario"], [0, 0])
-    ok[r["scenario"]][0] += r["outcome"] == "success"
-    ok[r["scenario"]][1] += 1
-print(" | ".join(f"{ok[s][0]}/{ok[s][1]}" for s in ("scene1_urban", "scene2_outdoor")))
-EOF
+    k = (r["planner"], r["scenario"])
+    ok.setdefault(k, [0, 0])
+    ok[k][0] += r["outcome"] == "success"
+    ok[k][1] += 1
+cells = []
+for p in sys.argv[2].split(","):
+    for s in ("scene1_urban", "scene2_outdoor"):
+        cells.append(f"{ok[(p, s)][0]}/{ok[(p, s)][1]}")
+print(" | ".join(cells))
+PY
 )
-  echo "| $what | ${sets:--} | $counts |"
+  shown=${keys:-$sets}
+  [[ -n "$keys" && -n "$sets" ]] && shown="$keys $sets"
+  [[ "$name" == former ]] && shown="(the 14 keys above)"
+  echo "| $what | ${shown:--} | $counts |"
 done

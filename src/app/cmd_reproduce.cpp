@@ -63,6 +63,25 @@ std::vector<std::string> label_noise_sets(double p) {
   return sets;
 }
 
+/// The `--set`s that give `ego` back what this project did before it took
+/// the released behaviour (docs/deviations.md): one replan attempt, a fresh
+/// plan after a failed replan from the measured acceleration, the safety
+/// check of the first 2/3 only with the outside free and none while braking,
+/// the rebound test at every evaluation, runs of control points, a plan
+/// failed by a missing guide path, four repair solves, three uniform
+/// reallocations, v_max at the target and the pair memory.
+std::vector<std::string> ego_reimplementation_sets() {
+  std::vector<std::string> sets;
+  for (const char* s :
+       {"replan_attempts=1", "failed_replan=restart", "fresh_start_acceleration=measured",
+        "safety_check_remainder=false", "safety_outside_map_blocked=false",
+        "safety_in_every_state=false", "rebound_trigger=every_evaluation",
+        "segmentation=control_points", "guide_failure=fail_plan", "max_collision_doublings=3",
+        "max_reallocations=3", "reallocation_stretch=uniform", "target_velocity=v_max", "pair_memory=true"})
+    sets.push_back(std::string("planner.ego.") + s);
+  return sets;
+}
+
 /// The reaction ablation (docs/reaction.md): each entry reruns `planners` on
 /// both scenes with one change from the default configuration.
 struct AblationSpec {
@@ -83,6 +102,8 @@ const std::vector<AblationSpec>& ablation_specs() {
       {"ego_absolute_lbfgs", "absolute L-BFGS test", {"ego"}, {"planner.ego.lbfgs_tolerance=absolute"}},
       {"ego_point_robot_inflation", "inflation without the robot radius (released EGO)", {"ego"},
        {"planner.ego.inflate_by_robot_radius=false"}},
+      {"ego_reimplementation", "this project's former choices where it differed from the released code",
+       {"ego"}, ego_reimplementation_sets()},
   };
   return specs;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace ranav {
 
@@ -141,6 +142,26 @@ bool intersect_normal_plane(const std::vector<Vec2>& path, const Vec2& qj, const
   return false;
 }
 
+/// The pair of control point `qj` towards `hit` on the guide path: marching
+/// from the path back towards Q_j, p is the last free sample before the first
+/// blocked one (the obstacle's surface, one step out); none when hit is Q_j.
+std::optional<AnchorPair> pair_towards(const OccupancyGrid& grid, const Vec2& qj, const Vec2& hit) {
+  const Vec2 dir = hit - qj;
+  const double len = dir.norm();
+  if (len < 1e-9) return std::nullopt;
+  const double res = grid.resolution();
+  Vec2 p = qj;
+  const int steps = static_cast<int>(std::ceil(len / res));
+  for (int k = steps; k >= 0; --k) {
+    const double s = std::min(len, k * res);
+    if (is_blocked(grid, qj + dir * (s / len))) {
+      p = qj + dir * (std::min(len, s + res) / len);
+      break;
+    }
+  }
+  return AnchorPair{p, dir / len};
+}
+
 /// EGO's search for that point: from the path's middle towards the sign change.
 bool intersect_middle_first(const std::vector<Vec2>& path, const Vec2& qj, const Vec2& tangent,
                             Vec2& hit) {
@@ -175,41 +196,40 @@ bool AnchorPairBuilder::pairs_for_segment(const ControlPoints& q, const Occupanc
   path.reserve(gp.cells.size());
   for (const Cell& c : gp.cells) path.push_back(grid.cell_center(c));
 
-  const double res = grid.resolution();
   std::vector<char> got(seg.out - seg.in + 1, 0);
-  // An edge run's ends are paired too, except an end with no neighbour for its tangent.
-  const int lo = edges ? std::max(seg.in, 1) : seg.in + 1;
-  const int hi = edges ? std::min(seg.out, static_cast<int>(q.cols()) - 2) : seg.out - 1;
-  for (int j = lo; j <= hi; ++j) {
-    if (only_new && !(*only_new)[j]) continue;
-    const Vec2 qj = q.col(j);
-    const Vec2 tangent = q.col(j + 1) - q.col(j - 1);
-    Vec2 hit;
-    if (tangent.norm() < 1e-9) continue;
-    if (!(edges ? intersect_middle_first(path, qj, tangent, hit)
-                : intersect_normal_plane(path, qj, tangent, hit)))
-      continue;
-    const Vec2 dir = hit - qj;
-    const double len = dir.norm();
-    if (len < 1e-9) continue;
-    // March from the guide path back towards Q_j; p is the last free sample
-    // before the first blocked one (the obstacle's surface, one step out).
-    Vec2 p = qj;
-    const int steps = static_cast<int>(std::ceil(len / res));
-    for (int k = steps; k >= 0; --k) {
-      const double s = std::min(len, k * res);
-      if (is_blocked(grid, qj + dir * (s / len))) {
-        p = qj + dir * (std::min(len, s + res) / len);
-        break;
-      }
-    }
-    pairs[j].push_back({p, dir / len});
+  const auto wanted = [&](int j) { return !only_new || (*only_new)[j]; };
+  const auto add = [&](int j, const Vec2& hit) {
+    const std::optional<AnchorPair> ap = pair_towards(grid, q.col(j), hit);
+    if (!ap) return;
+    pairs[j].push_back(*ap);
     got[j - seg.in] = 1;
     ++added;
+  };
+  // Each point inside the run meets the guide path in its normal plane.
+  for (int j = seg.in + 1; j < seg.out; ++j) {
+    const Vec2 tangent = q.col(j + 1) - q.col(j - 1);
+    Vec2 hit;
+    if (!wanted(j) || tangent.norm() < 1e-9) continue;
+    if (edges ? intersect_middle_first(path, q.col(j), tangent, hit)
+              : intersect_normal_plane(path, q.col(j), tangent, hit))
+      add(j, hit);
   }
-  // Control points without an intersection copy the nearest neighbour's pair.
+  // EGO's corner case: a run of one edge has no point inside; both its ends
+  // take the crossing of the plane through the edge's middle.
+  if (edges && seg.out - seg.in == 1) {
+    const Vec2 mid = 0.5 * (q.col(seg.in) + q.col(seg.out));
+    const Vec2 tangent = q.col(seg.out) - q.col(seg.in);
+    Vec2 hit;
+    if (tangent.norm() >= 1e-9 && intersect_middle_first(path, mid, tangent, hit))
+      for (int j : {seg.in, seg.out})
+        if (wanted(j)) add(j, hit);
+  }
+  // An edge run's ends are paired too (EGO), by copies like the points
+  // without an intersection of their own: the nearest neighbour's pair.
+  const int lo = edges ? seg.in : seg.in + 1;
+  const int hi = edges ? seg.out : seg.out - 1;
   for (int j = lo; j <= hi; ++j) {
-    if (got[j - seg.in] || (only_new && !(*only_new)[j])) continue;
+    if (got[j - seg.in] || !wanted(j)) continue;
     for (int d = 1; d <= hi - lo; ++d) {
       const int cand[2] = {j - d, j + d};
       bool done = false;

@@ -21,14 +21,14 @@ struct AnchorPairParams {
   int guide_max_expansions = 20000;   // expansion cap of one guide A* (replaces EGO's wall-clock limit)
   // When no guide path is found for a run: "keep_pairs" keeps the pairs of
   // the other runs and goes on (EGO), "fail_plan" fails the plan.
-  std::string guide_failure = "fail_plan";
+  std::string guide_failure = "keep_pairs";
   // How the first build of a plan finds its runs: "polygon_edges" samples
   // the control polygon's edges every half cell, merges runs apart by at most
   // two free samples, gives pairs to the bounding free points too and meets
   // the guide path middle-first (EGO's initControlPoints); "control_points"
   // tests the points only and pairs the points strictly inside a run. The
   // rebound's and the repair's builds test points (as EGO's rebound does).
-  std::string segmentation = "control_points";
+  std::string segmentation = "polygon_edges";
   void describe(ParamTable& t);
 };
 

@@ -47,17 +47,17 @@ struct FsmParams {
   double random_retry_scale = 0.8;
   // Attempts of a replan from the current trajectory before it counts as
   // failed (EGO's planFromCurrentTraj: 3; 1 = the remainder only).
-  int replan_attempts = 1;
+  int replan_attempts = 3;
   // After a failed replan: "retry" stays in REPLAN_TRAJ and tries again every
   // call while the old trajectory is flown (EGO); "restart" plans afresh from
   // the robot's state (GEN_NEW_TRAJ).
-  std::string failed_replan = "restart";
+  std::string failed_replan = "retry";
   // Start acceleration of a fresh plan: "zero" (EGO) or the "measured" one.
-  std::string fresh_start_acceleration = "measured";
+  std::string fresh_start_acceleration = "zero";
   // The local target's velocity away from the goal: "global_reference", the
   // speed of EGO's minimum-snap global reference where it reaches the target
   // (EGO), or "v_max" along the start-goal line.
-  std::string target_velocity = "v_max";
+  std::string target_velocity = "global_reference";
   void describe(ParamTable& t);
 };
 

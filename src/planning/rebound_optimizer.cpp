@@ -28,11 +28,15 @@ void ReboundParams::describe(ParamTable& t) {
   optimizer.describe(opt);
   add_params_except(t, opt, {"v_max", "a_max"});  // the robot's limits, from the scenario
   t.add("max_collision_doublings", max_collision_doublings,
-        "re-solves with lambda_collision doubled after a colliding result (EGO: 3)", 0, 100);
-  t.add("max_reallocations", max_reallocations, "time-reallocation rounds per plan", 0, 100);
-  t.add("reallocation", reallocation,
-        "time reallocation: uniform stretch of every interval with the sampled peak speed, or EGO's "
-        "per-axis hull check and lengthenTime (EGO: released)", {"uniform", "released"});
+        "re-solves with lambda_collision doubled after a colliding result (EGO: 2, three solves "
+        "with lambda_c up to 2)", 0, 100);
+  t.add("max_reallocations", max_reallocations, "time-reallocation rounds per plan (EGO: 1)", 0, 100);
+  t.add("reallocation_check", reallocation_check,
+        "what triggers time reallocation: the sampled |v| and |a|, or EGO's per-axis control hull "
+        "(EGO: hull_per_axis)", {"sampled_norm", "hull_per_axis"});
+  t.add("reallocation_stretch", reallocation_stretch,
+        "how time is stretched: EGO's lengthenTime (the first knots kept, the interior stretched) or "
+        "every interval alike (EGO: lengthen_interior)", {"lengthen_interior", "uniform"});
   t.add("realloc_tolerance", realloc_tolerance,
         "relative excess over v_max/a_max that triggers time reallocation (EGO: 0.05)", 0, 10);
   t.add("collision_sample_step", collision_sample_step,
@@ -201,7 +205,8 @@ ReboundResult ReboundOptimizer::optimize(UniformBspline& spline, const ReboundPr
   tp.v_max = problem.v_max;
   tp.a_max = problem.a_max;
   tp.tolerance = params_.realloc_tolerance;
-  tp.form = params_.reallocation;
+  tp.check = params_.reallocation_check;
+  tp.stretch = params_.reallocation_stretch;
   const TrajectoryPoint start = spline.sample(t0);
   BoundaryDerivatives bd;
   bd.start_vel = start.v;

@@ -6,9 +6,10 @@
 //
 //   rebound:  min  ls Js + lc Jc + ld Jd (+ lr Jr), restarted when a control
 //             point enters an obstacle no anchor pair accounts for (<= 20
-//             times); a colliding result is re-solved with lc doubled (<= 3)
-//   refine:   when |v| or |a| exceeds its limit by > 5 %, stretch the knot
-//             interval (time reallocation) and min ls Js + lfit Jfit + ld Jd
+//             times); a colliding result is re-solved with lc doubled (<= 2:
+//             EGO's three solves)
+//   refine:   when |v| or |a| exceeds its limit by > 5 %, lengthen the
+//             spline's time once (EGO's time reallocation) and min ls Js + lfit Jfit + ld Jd
 //             (+ lr Jr); a collision after refinement fails the plan.
 #pragma once
 #include <string>
@@ -28,9 +29,14 @@ namespace ranav {
 struct ReboundParams {
   BsplineOptimizerParams optimizer;   // weights, dist0, C, forms, L-BFGS settings, max_restarts
   bool use_risk = false;              // Jr on (ranav) or off (ego, ranav-rastar)
-  int max_collision_doublings = 3;    // re-solves with lambda_collision doubled after a colliding result
-  int max_reallocations = 3;          // time-reallocation + refine rounds per plan
-  std::string reallocation = "uniform";  // "released": EGO's per-axis check and lengthenTime (TimeReallocationParams::form)
+  int max_collision_doublings = 2;    // re-solves with lambda_collision doubled after a colliding result (EGO: 2, lambda_c up to 2)
+  int max_reallocations = 1;          // time-reallocation + refine rounds per plan (EGO: 1)
+  // How the reallocation measures the need to stretch and how it stretches
+  // (TimeReallocationParams). The check stays the sampled |v| and |a|: EGO's
+  // per-axis hull lets a diagonal ask for up to sqrt(2) v_max, which the
+  // robot here (like any airframe with a speed limit) cannot fly.
+  std::string reallocation_check = "sampled_norm";
+  std::string reallocation_stretch = "lengthen_interior";
   double realloc_tolerance = 0.05;    // relative excess over v_max/a_max that triggers reallocation
   double collision_sample_step = 0.05;  // m between samples of the back-end's collision check
   // When the iterate is tested for new obstacles: "released" as EGO (after
@@ -40,13 +46,13 @@ struct ReboundParams {
   // the plan);
   // "every_evaluation" at every evaluation, a point counting as known only
   // behind a plane, such runs dropped, and the test switched off after 20.
-  std::string rebound_trigger = "every_evaluation";
+  std::string rebound_trigger = "released";
   // Anchor-pair memory (our addition, not in the released EGO): a replan
   // starts from the previous trajectory, which no longer collides, so it
   // gets no pairs and smoothing erodes the clearance plan after plan. With
   // memory, the pairs of the previous plan whose obstacle is still in the map
   // also act on the new control points near them.
-  bool pair_memory = true;
+  bool pair_memory = false;
   double pair_memory_radius = 1.0;  // m, a remembered pair acts on control points this close to its p
   void describe(ParamTable& t);
 };

@@ -16,9 +16,9 @@ struct SafetyCheckParams {
   double horizon_fraction = 2.0 / 3.0;   // fraction of the trajectory's duration checked (from its start)
   double sample_step_m = 0.05;           // spatial sampling step (half a map cell at 0.1 m)
   double emergency_time = 1.0;           // s: a collision closer than this stops the robot when replanning fails
-  bool check_remainder = false;          // past horizon_fraction, check to the trajectory's end (EGO: yes)
-  bool outside_map_blocked = false;      // a sample outside the planner's map is a collision (EGO: yes)
-  bool in_every_state = false;           // also check while braking in EMERGENCY_STOP (EGO: yes)
+  bool check_remainder = true;           // past horizon_fraction, check to the trajectory's end (EGO: yes)
+  bool outside_map_blocked = true;       // a sample outside the planner's map is a collision (EGO: yes)
+  bool in_every_state = true;            // also check while braking in EMERGENCY_STOP (EGO: yes)
   void describe(ParamTable& t);
 };
 

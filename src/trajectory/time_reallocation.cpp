@@ -67,41 +67,18 @@ double hull_feasibility_ratio(const UniformBspline& spline, const TimeReallocati
 
 namespace {
 
-/// The released form: EGO's checkFeasibility, lengthenTime and resample.
-TimeReallocation reallocate_released(UniformBspline& spline, const TimeReallocationParams& params,
-                                     const BoundaryDerivatives* boundary) {
+/// Whether and by how much to stretch: EGO's per-axis hull test, or the
+/// sampled peak |v| and |a| against the robot's (Euclidean) limits.
+TimeReallocation stretch_needed(const UniformBspline& spline, const TimeReallocationParams& params) {
   TimeReallocation out;
-  out.v_peak = spline.max_velocity_hull();
-  out.a_peak = spline.max_acceleration_hull();
-  const double ratio = hull_feasibility_ratio(spline, params);
-  if (ratio <= 1.0) return out;
-  out.ratio = ratio;
-  out.stretched = true;
-  const NonUniformBspline longer = lengthen_time(spline, ratio);
-  const int segments = spline.num_segments();
-  const double dt = (longer.end_time() - longer.start_time()) / segments;
-  std::vector<Vec2> points;
-  for (int k = 0; k <= segments; ++k) points.push_back(longer.position(longer.start_time() + k * dt));
-  BoundaryDerivatives bd;
-  if (boundary) {
-    bd = *boundary;
-  } else {
-    bd.start_vel = spline.velocity(spline.start_time()) / ratio;
-    bd.end_vel = spline.velocity(spline.end_time()) / ratio;
-    bd.start_acc = spline.acceleration(spline.start_time()) / (ratio * ratio);
-    bd.end_acc = spline.acceleration(spline.end_time()) / (ratio * ratio);
+  if (params.check == "hull_per_axis") {
+    out.v_peak = spline.max_velocity_hull();
+    out.a_peak = spline.max_acceleration_hull();
+    const double ratio = hull_feasibility_ratio(spline, params);
+    out.stretched = ratio > 1.0;
+    if (out.stretched) out.ratio = ratio;
+    return out;
   }
-  spline = fit_uniform_bspline(points, bd.start_vel, bd.end_vel, bd.start_acc, bd.end_acc, dt,
-                               spline.start_time());
-  return out;
-}
-
-}  // namespace
-
-TimeReallocation reallocate_time(UniformBspline& spline, const TimeReallocationParams& params,
-                                 const BoundaryDerivatives* boundary) {
-  if (params.form == "released") return reallocate_released(spline, params, boundary);
-  TimeReallocation out;
   out.v_peak = spline.max_velocity(params.samples_per_segment);
   out.a_peak = spline.max_acceleration();
   const bool too_fast = out.v_peak > params.v_max * (1.0 + params.tolerance);
@@ -109,18 +86,43 @@ TimeReallocation reallocate_time(UniformBspline& spline, const TimeReallocationP
   if (!too_fast && !too_hard) return out;
   out.ratio = std::max({1.0, out.v_peak / params.v_max, std::sqrt(out.a_peak / params.a_max)});
   out.stretched = true;
-  const UniformBspline stretched = spline.time_scaled(out.ratio);
-  BoundaryDerivatives bd;
-  if (boundary) {
-    bd = *boundary;
+  return out;
+}
+
+}  // namespace
+
+TimeReallocation reallocate_time(UniformBspline& spline, const TimeReallocationParams& params,
+                                 const BoundaryDerivatives* boundary) {
+  const TimeReallocation out = stretch_needed(spline, params);
+  if (!out.stretched) return out;
+  // The positions to refit at a uniform interval dt, and the end derivatives
+  // of the stretched curve (used when no boundary is given).
+  std::vector<Vec2> points;
+  double dt = 0.0;
+  BoundaryDerivatives own;
+  if (params.stretch == "lengthen_interior") {
+    const NonUniformBspline longer = lengthen_time(spline, out.ratio);
+    const int segments = spline.num_segments();
+    dt = (longer.end_time() - longer.start_time()) / segments;
+    for (int k = 0; k <= segments; ++k)
+      points.push_back(longer.position(longer.start_time() + k * dt));
+    // lengthenTime keeps the first and last knot intervals: the end derivatives stay.
+    own.start_vel = spline.velocity(spline.start_time());
+    own.end_vel = spline.velocity(spline.end_time());
+    own.start_acc = spline.acceleration(spline.start_time());
+    own.end_acc = spline.acceleration(spline.end_time());
   } else {
-    bd.start_vel = stretched.velocity(stretched.start_time());
-    bd.end_vel = stretched.velocity(stretched.end_time());
-    bd.start_acc = stretched.acceleration(stretched.start_time());
-    bd.end_acc = stretched.acceleration(stretched.end_time());
+    const UniformBspline stretched = spline.time_scaled(out.ratio);
+    points = stretched.knot_points();
+    dt = stretched.ts();
+    own.start_vel = stretched.velocity(stretched.start_time());
+    own.end_vel = stretched.velocity(stretched.end_time());
+    own.start_acc = stretched.acceleration(stretched.start_time());
+    own.end_acc = stretched.acceleration(stretched.end_time());
   }
-  spline = fit_uniform_bspline(stretched.knot_points(), bd.start_vel, bd.end_vel, bd.start_acc,
-                               bd.end_acc, stretched.ts(), stretched.start_time());
+  const BoundaryDerivatives bd = boundary ? *boundary : own;
+  spline = fit_uniform_bspline(points, bd.start_vel, bd.end_vel, bd.start_acc, bd.end_acc, dt,
+                               spline.start_time());
   return out;
 }
 

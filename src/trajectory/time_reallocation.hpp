@@ -1,9 +1,10 @@
 // Time reallocation of EGO-Planner's refinement step: when the spline exceeds
 // its velocity or acceleration limit, the knot intervals are stretched and
-// the spline is resampled. Two forms: "uniform" (every interval, peak speed
-// sampled on the curve) and "released" (EGO's checkFeasibility on the
-// per-axis control hull, then its lengthenTime, which keeps the first knots
-// and stretches the interior, and a resample at a uniform interval).
+// the spline is resampled. How the need is measured (`check`): EGO's
+// checkFeasibility on the per-axis control hull, or the sampled peak |v| and
+// |a| on the curve. How time is stretched (`stretch`): EGO's lengthenTime,
+// which keeps the first knots and stretches the interior, or every interval
+// alike.
 #pragma once
 #include <string>
 #include <vector>
@@ -19,15 +20,18 @@ struct TimeReallocationParams {
   double a_max = 3.0;              // m/s^2
   double tolerance = 0.05;         // stretch only beyond (1 + tolerance) x limit
   int samples_per_segment = 16;    // speed samples per segment before refining
-  std::string form = "uniform";    // "uniform" or "released" (EGO's per-axis hull, lengthenTime)
+  std::string check = "sampled_norm";  // "sampled_norm" or "hull_per_axis" (EGO's checkFeasibility)
+  std::string stretch = "uniform";     // "uniform" or "lengthen_interior" (EGO's lengthenTime)
   void describe(ParamTable& t) {
     t.add("v_max", v_max, "velocity limit [m/s]", 1e-6, 1e3);
     t.add("a_max", a_max, "acceleration limit [m/s^2]", 1e-6, 1e4);
     t.add("tolerance", tolerance, "relative excess over a limit that triggers reallocation", 0, 10);
     t.add("samples_per_segment", samples_per_segment,
           "speed samples per segment for the peak-speed search", 1, 1000);
-    t.add("form", form, "uniform stretch, or EGO's per-axis check and non-uniform lengthening",
-          {"uniform", "released"});
+    t.add("check", check, "the need to stretch: sampled |v| and |a|, or EGO's per-axis hull",
+          {"sampled_norm", "hull_per_axis"});
+    t.add("stretch", stretch, "every interval alike, or EGO's lengthenTime (interior only)",
+          {"uniform", "lengthen_interior"});
   }
 };
 
@@ -47,18 +51,19 @@ struct TimeReallocation {
   double a_peak = 0.0;  // peak |a| before
 };
 
-/// If the peak speed or acceleration exceeds its limit by more than the
-/// tolerance, multiplies ts by ratio = max(v/v_max, sqrt(a/a_max)) (EGO's rule)
-/// and refits the spline, with the same number of segments and start time, to
-/// the stretched spline sampled at its knots. The refit's end derivatives are
-/// `boundary` when given, else the stretched spline's own (then the refit is
-/// the stretched spline exactly and lands on the limits). With other boundary
-/// values the result may exceed again: the caller repeats.
+/// If the spline exceeds a limit by more than the tolerance (`check`),
+/// stretches time by ratio = max(v/v_max, sqrt(a/a_max)) (EGO's rule,
+/// `stretch`) and refits the spline, with the same number of segments and
+/// start time, to the stretched curve sampled at a uniform interval. The
+/// refit's end derivatives are `boundary` when given, else the stretched
+/// curve's own (then a uniform stretch is refitted exactly and lands on the
+/// limits). With other boundary values the result may exceed again: the
+/// caller repeats.
 TimeReallocation reallocate_time(UniformBspline& spline, const TimeReallocationParams& params,
                                  const BoundaryDerivatives* boundary = nullptr);
 
 /// A cubic B-spline on a general knot vector (EGO's knots u_i, of which
-/// u_3 .. u_{N} span the curve), for the lengthened spline of the released form.
+/// u_3 .. u_{N} span the curve): EGO's lengthened spline.
 struct NonUniformBspline {
   ControlPoints q;
   std::vector<double> knots;  // N + 4 values, non-decreasing

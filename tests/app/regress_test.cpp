@@ -23,8 +23,8 @@ TEST_CASE("regress fails on a changed success-relevant setting and passes after 
   CHECK(same.code == 0);
   CHECK(same.output.find("all 2 rows match") != std::string::npos);
 
-  // A robot three times as wide cannot slip between the walkers as before.
-  const std::string change = " --set robot.radius=0.9";
+  // A robot at 0.3 m/s cannot reach the goal in the trial's time.
+  const std::string change = " --set robot.v_max=0.3";
   const CliResult changed = run_ranav(regress + change);
   INFO(changed.output);
   CHECK(changed.code == 1);
@@ -36,7 +36,7 @@ TEST_CASE("regress fails on a changed success-relevant setting and passes after 
   const CliResult blessed = run_ranav(regress);
   INFO(blessed.output);
   CHECK(blessed.code == 0);
-  CHECK(read_text(baseline).find("robot.radius=0.9") != std::string::npos);
+  CHECK(read_text(baseline).find("robot.v_max=0.3") != std::string::npos);
 }
 
 TEST_CASE("regress names a baseline that is not JSON and exits with 2") {

@@ -15,6 +15,7 @@ TEST_CASE("anchor pairs put p on the obstacle surface and v towards the guide pa
   const ControlPoints& q = s.control_points();
   AnchorPairParams ap;
   ap.check_fraction = 1.0;
+  ap.segmentation = "control_points";  // the points inside the run only (edges: tested below)
   AnchorPairBuilder b(ap);
   AnchorPairs pairs;
   int added = 0;
@@ -66,6 +67,7 @@ TEST_CASE("a run without a guide path fails the plan, or keeps the other runs' p
   const ControlPoints& q = s.control_points();
   AnchorPairParams ap;
   ap.check_fraction = 1.0;
+  ap.guide_failure = "fail_plan";
   AnchorPairs pairs;
   CHECK_FALSE(AnchorPairBuilder(ap).build(q, g, pairs));
   ap.guide_failure = "keep_pairs";
@@ -98,6 +100,19 @@ TEST_CASE("EGO's edge segmentation finds an obstacle between control points and 
   CHECK(q(0, segs[0].in) < 5.0);
   CHECK(q(0, segs[0].out) > 5.1);
   CHECK(segs[0].out - segs[0].in == 1);
+  // EGO's corner case for a run of one edge: both ends meet the guide path
+  // round the wall where the plane through the edge's middle crosses it, on
+  // the same side.
+  {
+    AnchorPairParams edge_params;
+    edge_params.check_fraction = 1.0;
+    AnchorPairs thin;
+    REQUIRE(AnchorPairBuilder(edge_params).build(q, wall, thin));
+    REQUIRE(thin[segs[0].in].size() == 1);
+    REQUIRE(thin[segs[0].out].size() == 1);
+    CHECK(thin[segs[0].in][0].v.y() * thin[segs[0].out][0].v.y() > 0.0);
+    CHECK(std::abs(thin[segs[0].in][0].v.y()) > 0.9);
+  }
   // A second wall one cell behind the first, sampled every cell: at most two
   // free samples between them, one run.
   OccupancyGrid two = wall;
@@ -116,6 +131,7 @@ TEST_CASE("EGO's edge segmentation finds an obstacle between control points and 
   CHECK_FALSE(is_blocked(disc, q.col(runs[0].out)));
   AnchorPairParams ap;
   ap.check_fraction = 1.0;
+  ap.segmentation = "control_points";
   AnchorPairs by_points, by_edges;
   REQUIRE(AnchorPairBuilder(ap).build(q, disc, by_points));
   ap.segmentation = "polygon_edges";

@@ -31,10 +31,10 @@ TEST_CASE("the released safety check covers the last third once past it and the 
   const double t0 = s.start_time(), T = s.end_time() - t0;
   const Vec2 late = s.position(t0 + 0.9 * T);
   const OccupancyGrid far = test::disc_grid(late, 0.2);
-  SafetyCheckParams ours;
-  SafetyCheckParams released;
-  released.check_remainder = true;
-  released.outside_map_blocked = true;
+  SafetyCheckParams released;  // the default
+  SafetyCheckParams ours = released;
+  ours.check_remainder = false;
+  ours.outside_map_blocked = false;
   const double past = t0 + 0.7 * T;  // the robot is past 2/3 of the trajectory
   CHECK_FALSE(check_trajectory(s, past, 2.0, far, ours).collision);
   const SafetyVerdict v = check_trajectory(s, past, 2.0, far, released);
@@ -42,7 +42,7 @@ TEST_CASE("the released safety check covers the last third once past it and the 
   CHECK((v.point - late).norm() <= 0.25);
   // Before 2/3 both check up to 2/3 only: the late obstacle is left to replans.
   CHECK_FALSE(check_trajectory(s, t0, 2.0, far, released).collision);
-  // A grid that ends at x = 4 (the trajectory leaves it at 4 m): outside is free for ours.
+  // A grid that ends at x = 4 (the trajectory leaves it at 4 m): outside is free for the former check.
   OccupancyGrid small(90, 200, 0.1, Vec2(-5, -10), 0);
   CHECK_FALSE(check_trajectory(s, t0, 2.0, small, ours).collision);
   const SafetyVerdict out = check_trajectory(s, t0, 2.0, small, released);

@@ -141,11 +141,12 @@ TEST_CASE("mapping and perception are timed apart from planning, and the split c
 }
 
 TEST_CASE("a trial whose planner never produces a trajectory is a failure naming the planner's last reason", "[sim][trial]") {
-  // A 4 m wall 6 m ahead of the start with the goal 6 m behind it: with
-  // EGO's released stopping test the rebound of ranav-rastar leaves its
-  // R-A* path in the wall on every call (with the absolute test, or ego's
-  // random retry, it gets through).
-  const Scenario s = wall_ahead("wall_ahead", 6.0, 2.0, Vec2(12, 0));
+  // The robot starts in a closed 6 m room and the goal is outside: no guide
+  // path leads out, so every plan of ranav-rastar collides.
+  Scenario s = wall_ahead("closed_room", 3.0, 3.2, Vec2(12, 0));
+  s.obstacles.push_back(box("wall_w", SemanticClass::Wall, Vec2(-3, 0), Vec2(0.2, 3.2)));
+  s.obstacles.push_back(box("wall_n", SemanticClass::Wall, Vec2(0, 3), Vec2(3.2, 0.2)));
+  s.obstacles.push_back(box("wall_s", SemanticClass::Wall, Vec2(0, -3), Vec2(3.2, 0.2)));
   const TrialRecord r = run_trial(s, "ranav-rastar", 0, TrialOptions{});
   CHECK(r.outcome == Outcome::Failure);
   CHECK_THAT(r.message, Catch::StartsWith("planner produced no trajectory in 3") &&

@@ -55,10 +55,11 @@ TEST_CASE("EGO's feasibility ratio reads the per-axis control hull", "[bspline][
   CHECK(hull_feasibility_ratio(UniformBspline(q, 0.2), p) == Approx(1.25));
 }
 
-TEST_CASE("the released reallocation keeps the segment count and the boundary state",
+TEST_CASE("EGO's reallocation keeps the segment count and the boundary state",
           "[bspline][time]") {
   TimeReallocationParams p;
-  p.form = "released";
+  p.check = "hull_per_axis";
+  p.stretch = "lengthen_interior";
   UniformBspline s = fast_line();
   const int n = s.num_control_points();
   const double T = s.duration();
