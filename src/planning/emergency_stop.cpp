@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <memory>
 
+#include "trajectory/uniform_bspline.hpp"
+
 namespace ranav {
 
 BrakingTrajectory::BrakingTrajectory(const Vec2& p, const Vec2& v, double t0, double a_max)
@@ -31,6 +33,14 @@ Vec2 BrakingTrajectory::stop_position() const { return sample(end_time()).p; }
 
 TrajectoryPtr make_braking_trajectory(const TrajectoryPoint& now, double t, double a_max) {
   return std::make_shared<BrakingTrajectory>(now.p, now.v, t, a_max);
+}
+
+TrajectoryPtr make_hold_trajectory(const Vec2& p, double t) {
+  // EGO's six control points at odometry; the knot interval is immaterial
+  // for a curve that does not move.
+  ControlPoints q(2, 6);
+  q.colwise() = p;
+  return std::make_shared<UniformBspline>(q, 0.1, t);
 }
 
 }  // namespace ranav

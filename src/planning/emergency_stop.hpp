@@ -1,7 +1,8 @@
-// The emergency stop of the local-planner FSM. EGO-Planner's released code
-// stops by holding the current position (an infinite deceleration); a
-// physical stop must respect a_max, so this is a braking profile: constant
-// deceleration a_max against the current velocity until rest.
+// The emergency stop of the local-planner FSM, in two forms: EGO-Planner's
+// released code holds the current position (the reference stops dead and the
+// tracking controller brakes as hard as the plant lets it), and a braking
+// profile that respects a_max: constant deceleration a_max against the
+// current velocity until rest.
 #pragma once
 #include "common/geometry.hpp"
 #include "trajectory/trajectory.hpp"
@@ -28,5 +29,9 @@ class BrakingTrajectory : public Trajectory {
 
 /// A braking profile from `now` (the reference the robot follows at time t).
 TrajectoryPtr make_braking_trajectory(const TrajectoryPoint& now, double t, double a_max);
+
+/// EGO's stop: a trajectory that holds `p` from time t on (a B-spline of six
+/// identical control points; the tracking controller brakes as it can).
+TrajectoryPtr make_hold_trajectory(const Vec2& p, double t);
 
 }  // namespace ranav

@@ -15,6 +15,15 @@ void FrontEndParams::describe(ParamTable& t) {
   t.add("min_segments", min_segments, "fewest segments of an initial path", 4, 1000);
   t.add("replan_sample_dt", replan_sample_dt,
         "time step when sampling the previous trajectory for a replan [s]", 1e-3, 1);
+  t.add("pin_start", pin_start,
+        "set Q0..Q2 so that a spline starts exactly in the start state (EGO: false, the "
+        "least-squares fit only)");
+  t.add("short_plan_duration", short_plan_duration,
+        "duration of a fresh plan shorter than v_max^2/a_max: trapezoid 2 sqrt(d/a) or EGO's "
+        "sqrt(d/a) (EGO: released)", {"trapezoid", "released"});
+  t.add("replan_path", replan_path,
+        "a replan's path after the remainder: straight to the target, or EGO's quintic (EGO: "
+        "quintic)", {"straight", "quintic"});
 }
 
 double polyline_length(const std::vector<Vec2>& pts) {
@@ -49,6 +58,12 @@ double trapezoid_duration(double dist, double v_max, double a_max) {
   return dist / v_max + v_max / a_max;
 }
 
+double fresh_plan_duration(double dist, double v_max, double a_max, const FrontEndParams& params) {
+  if (params.short_plan_duration == "released" && dist <= v_max * v_max / a_max)
+    return std::sqrt(dist / a_max);
+  return trapezoid_duration(dist, v_max, a_max);
+}
+
 namespace {
 
 /// Quintic with position, velocity and acceleration given at both ends.
@@ -74,9 +89,26 @@ struct Quintic {
   }
 };
 
-UniformBspline fit_and_pin(const std::vector<Vec2>& pts, const FrontEndRequest& req, double ts) {
+/// Points every `spacing` of arc length along `path` (from its start), then `last`.
+std::vector<Vec2> resample_every(const std::vector<Vec2>& path, double spacing, const Vec2& last) {
+  std::vector<Vec2> out;
+  double along = 0.0, next = 0.0;  // arc length at path[k], and of the next sample
+  for (size_t k = 0; k + 1 < path.size(); ++k) {
+    const double seg = (path[k + 1] - path[k]).norm();
+    for (; seg > 0.0 && next < along + seg; next += spacing)
+      out.push_back(path[k] + (path[k + 1] - path[k]) * ((next - along) / seg));
+    along += seg;
+  }
+  if (out.empty() && !path.empty()) out.push_back(path.front());
+  out.push_back(last);
+  return out;
+}
+
+UniformBspline fit_and_pin(const std::vector<Vec2>& pts, const FrontEndRequest& req, double ts,
+                           bool pin) {
   UniformBspline s =
       fit_uniform_bspline(pts, req.start.v, req.target_vel, req.start.a, Vec2::Zero(), ts, req.t0);
+  if (!pin) return s;
   ControlPoints q = s.control_points();
   pin_start_state(q, ts, req.start.p, req.start.v, req.start.a);
   return UniformBspline(q, ts, req.t0);
@@ -86,13 +118,20 @@ UniformBspline fit_and_pin(const std::vector<Vec2>& pts, const FrontEndRequest& 
 
 std::optional<UniformBspline> EgoFrontEnd::initial_trajectory(const FrontEndRequest& req) {
   const double ts_nominal = params_.ctrl_pt_dist / req.v_max * params_.ts_factor;
-  if (!req.previous && req.via) {
+  if (!req.previous) return fresh(req, ts_nominal);
+  return params_.replan_path == "quintic" ? replan_quintic(req, ts_nominal)
+                                          : replan_straight(req, ts_nominal);
+}
+
+std::optional<UniformBspline> EgoFrontEnd::fresh(const FrontEndRequest& req,
+                                                 double ts_nominal) const {
+  if (req.via) {
     // EGO's retry through a random point. EGO fits one minimum-snap
     // polynomial through the three points with half the time on each side;
     // here two quintics meet at the point with the mean velocity.
     const Vec2& via = *req.via;
     const double dist = (via - req.start.p).norm() + (req.target - via).norm();
-    const double T = std::max(trapezoid_duration(dist, req.v_max, req.a_max), 1e-3);
+    const double T = std::max(fresh_plan_duration(dist, req.v_max, req.a_max, params_), 1e-3);
     const Vec2 v_via = (req.target - req.start.p) / T;
     const Quintic first(req.start.p, req.start.v, req.start.a, via, v_via, Vec2::Zero(), 0.5 * T);
     const Quintic second(via, v_via, Vec2::Zero(), req.target, req.target_vel, Vec2::Zero(), 0.5 * T);
@@ -102,21 +141,23 @@ std::optional<UniformBspline> EgoFrontEnd::initial_trajectory(const FrontEndRequ
     pts.reserve(k + 1);
     for (int i = 0; i <= k / 2; ++i) pts.push_back(first.at(0.5 * T * i / (k / 2)));
     for (int i = 1; i <= k / 2; ++i) pts.push_back(second.at(0.5 * T * i / (k / 2)));
-    return fit_and_pin(pts, req, ts);
+    return fit_and_pin(pts, req, ts, params_.pin_start);
   }
-  if (!req.previous) {
-    const double dist = (req.target - req.start.p).norm();
-    const double T = std::max(trapezoid_duration(dist, req.v_max, req.a_max), 1e-3);
-    const int k = std::max(params_.min_segments, static_cast<int>(std::ceil(T / ts_nominal)));
-    const double ts = T / k;
-    const Quintic poly(req.start.p, req.start.v, req.start.a, req.target, req.target_vel,
-                       Vec2::Zero(), T);
-    std::vector<Vec2> pts;
-    pts.reserve(k + 1);
-    for (int i = 0; i <= k; ++i) pts.push_back(poly.at(T * i / k));
-    return fit_and_pin(pts, req, ts);
-  }
-  // Replan: what is left of the previous trajectory, then straight to the target.
+  const double dist = (req.target - req.start.p).norm();
+  const double T = std::max(fresh_plan_duration(dist, req.v_max, req.a_max, params_), 1e-3);
+  const int k = std::max(params_.min_segments, static_cast<int>(std::ceil(T / ts_nominal)));
+  const double ts = T / k;
+  const Quintic poly(req.start.p, req.start.v, req.start.a, req.target, req.target_vel,
+                     Vec2::Zero(), T);
+  std::vector<Vec2> pts;
+  pts.reserve(k + 1);
+  for (int i = 0; i <= k; ++i) pts.push_back(poly.at(T * i / k));
+  return fit_and_pin(pts, req, ts, params_.pin_start);
+}
+
+std::optional<UniformBspline> EgoFrontEnd::replan_straight(const FrontEndRequest& req,
+                                                           double ts_nominal) const {
+  // What is left of the previous trajectory, then straight to the target.
   std::vector<Vec2> path;
   const double t_end = req.previous->end_time();
   for (double t = req.t0; t < t_end; t += params_.replan_sample_dt)
@@ -125,7 +166,34 @@ std::optional<UniformBspline> EgoFrontEnd::initial_trajectory(const FrontEndRequ
   path.push_back(req.target);
   const int k = std::max(params_.min_segments,
                          static_cast<int>(std::ceil(polyline_length(path) / params_.ctrl_pt_dist)));
-  return fit_and_pin(resample_polyline(path, k), req, ts_nominal);
+  return fit_and_pin(resample_polyline(path, k), req, ts_nominal, params_.pin_start);
+}
+
+std::optional<UniformBspline> EgoFrontEnd::replan_quintic(const FrontEndRequest& req,
+                                                          double ts) const {
+  // EGO's: the remainder sampled every ts, then a quintic from its last
+  // sample's state to the target over 2 |d| / v_max, sampled every ts.
+  std::vector<Vec2> path;
+  const double t_end = req.previous->end_time();
+  double t = req.t0;
+  for (; t < t_end + 1e-3; t += ts) path.push_back(req.previous->sample(t).p);
+  const TrajectoryPoint last = req.previous->sample(t - ts);
+  const double poly_time = (last.p - req.target).norm() / req.v_max * 2.0;
+  if (poly_time > ts) {
+    const Quintic poly(last.p, last.v, last.a, req.target, req.target_vel, Vec2::Zero(), poly_time);
+    for (double s = ts; s < poly_time; s += ts) path.push_back(poly.at(s));
+  }
+  // Resampled by arc length every ctrl_pt_dist (closer while fewer than 7
+  // points), the target appended.
+  std::vector<Vec2> pts;
+  for (double spacing = params_.ctrl_pt_dist; pts.size() < 7 && spacing > 1e-3; spacing /= 1.5)
+    pts = resample_every(path, spacing, req.target);
+  if (pts.size() > params_.planning_horizon / params_.ctrl_pt_dist * 3.0) {
+    FrontEndRequest fresh_req = req;  // an abnormally long path: EGO plans afresh
+    fresh_req.previous = nullptr;
+    return fresh(fresh_req, ts);
+  }
+  return fit_and_pin(pts, req, ts, params_.pin_start);
 }
 
 RiskAStarFrontEnd::RiskAStarFrontEnd(FrontEndParams params, RAStarParams rastar,
@@ -149,7 +217,7 @@ std::optional<UniformBspline> RiskAStarFrontEnd::initial_trajectory(const FrontE
   const double ts = params_.ctrl_pt_dist / req.v_max * params_.ts_factor;
   const int k = std::max(params_.min_segments,
                          static_cast<int>(std::ceil(polyline_length(path) / params_.ctrl_pt_dist)));
-  UniformBspline s = fit_and_pin(resample_polyline(path, k), req, ts);
+  UniformBspline s = fit_and_pin(resample_polyline(path, k), req, ts, params_.pin_start);
   if (!shift_) return s;
   // eq. 13 (errata 16): shift along -grad R where R >= R_thresh.
   ControlPoints q = s.control_points();

@@ -27,6 +27,20 @@ struct FrontEndParams {
   double ts_factor = 1.2;     // knot interval ts = ctrl_pt_dist / v_max x ts_factor (EGO: 1.2)
   int min_segments = 4;       // fewest samples-1 (7 control points: at least one free)
   double replan_sample_dt = 0.02;  // s between samples of the previous trajectory's remainder
+  // Q0..Q2 set to reproduce the start state exactly after the least-squares
+  // fit (and in refinement); EGO keeps the fit, which holds it closely only.
+  bool pin_start = true;
+  // A fresh plan shorter than v_max^2 / a_max lasts "trapezoid" 2 sqrt(d / a_max)
+  // (rest to rest at a_max) or "released" sqrt(d / a_max), as EGO computes it.
+  std::string short_plan_duration = "trapezoid";
+  // A replan's initial path after the previous trajectory's remainder:
+  // "straight" to the target, resampled into equal pieces of about
+  // ctrl_pt_dist; or "quintic", EGO's: a quintic from the remainder's end
+  // state to the target over 2 |d| / v_max, the whole resampled every
+  // ctrl_pt_dist with the target appended, and a fresh polynomial instead
+  // when that path has more than 3 x horizon / ctrl_pt_dist points.
+  std::string replan_path = "straight";
+  double planning_horizon = 7.5;  // for that limit (set from the FSM's, not a --set key)
   void describe(ParamTable& t);
 };
 
@@ -55,14 +69,18 @@ class FrontEnd {
 
 /// EGO-Planner's front end: a fresh plan is one quintic segment whose
 /// duration is the trapezoidal-velocity time; a replan is the remainder of the
-/// previous trajectory plus a straight segment to the new target, resampled
-/// every ctrl_pt_dist. Neither looks at obstacles.
+/// previous trajectory plus a segment to the new target (FrontEndParams::
+/// replan_path), resampled every ctrl_pt_dist. Neither looks at obstacles.
 class EgoFrontEnd : public FrontEnd {
  public:
   explicit EgoFrontEnd(FrontEndParams params) : params_(params) {}
   std::optional<UniformBspline> initial_trajectory(const FrontEndRequest& req) override;
 
  private:
+  std::optional<UniformBspline> fresh(const FrontEndRequest& req, double ts_nominal) const;
+  std::optional<UniformBspline> replan_straight(const FrontEndRequest& req, double ts) const;
+  std::optional<UniformBspline> replan_quintic(const FrontEndRequest& req, double ts) const;
+
   FrontEndParams params_;
 };
 
@@ -91,5 +109,7 @@ std::vector<Vec2> resample_polyline(const std::vector<Vec2>& pts, int segments);
 double polyline_length(const std::vector<Vec2>& pts);
 /// The trapezoidal-velocity time to cover `dist` from rest to rest.
 double trapezoid_duration(double dist, double v_max, double a_max);
+/// A fresh plan's duration: the trapezoidal time, or EGO's with sqrt(d / a_max) for short ones.
+double fresh_plan_duration(double dist, double v_max, double a_max, const FrontEndParams& params);
 
 }  // namespace ranav

@@ -35,6 +35,15 @@ void FsmParams::describe(ParamTable& t) {
         "state (EGO: retry)", {"retry", "restart"});
   t.add("fresh_start_acceleration", fresh_start_acceleration,
         "start acceleration of a fresh plan (EGO: zero)", {"zero", "measured"});
+  t.add("local_target", local_target,
+        "the local target: on the start-goal line (moved out of obstacles), or EGO's search of its "
+        "global reference (EGO: global_reference)", {"line", "global_reference"});
+  t.add("emergency_stop", emergency_stop,
+        "the emergency stop: brake at a_max, or hold the robot's position (EGO: hold_position)",
+        {"brake", "hold_position"});
+  t.add("replan_in", replan_in,
+        "a replan triggered in EXEC_TRAJ runs in the same call, or in the next from REPLAN_TRAJ "
+        "(EGO: next_call)", {"same_call", "next_call"});
   t.add("target_velocity", target_velocity,
         "the local target's velocity: from EGO's minimum-snap global reference, or v_max along the "
         "start-goal line (EGO: global_reference)", {"global_reference", "v_max"});
@@ -54,6 +63,8 @@ const char* to_string(FsmState s) {
 
 LocalPlanner::LocalPlanner(LocalPlannerParams params, LocalPlannerVariant variant)
     : params_(std::move(params)), variant_(std::move(variant)) {
+  params_.rebound.pin_start = params_.front_end.pin_start;
+  params_.front_end.planning_horizon = params_.fsm.planning_horizon;
   if (variant_.risk_front_end)
     front_end_ = std::make_unique<RiskAStarFrontEnd>(params_.front_end, params_.rastar,
                                                      params_.init, variant_.shift_eq13);
@@ -82,20 +93,57 @@ void LocalPlanner::reset(const RobotState& start, const Vec2& goal, const RobotL
   consecutive_failures_ = 0;
   gen_failed_last_ = false;
   global_.reset();
-  if (params_.fsm.target_velocity == "global_reference") global_.emplace(start.p, goal, limits.v_max);
+  if (params_.fsm.target_velocity == "global_reference" ||
+      params_.fsm.local_target == "global_reference")
+    global_.emplace(start.p, goal, limits.v_max);
+  last_progress_t_ = global_target_t_ = 0.0;
+  last_target_ = start.p;
 }
 
 Vec2 LocalPlanner::target_velocity(const Vec2& target) const {
   const double brake = limits_.v_max * limits_.v_max / (2.0 * limits_.a_max);
   if ((goal_ - target).norm() < brake) return Vec2::Zero();
-  if (!global_) return (goal_ - start_).normalized() * limits_.v_max;
+  if (params_.fsm.target_velocity != "global_reference")
+    return (goal_ - start_).normalized() * limits_.v_max;
+  if (params_.fsm.local_target == "global_reference")
+    return (goal_ - start_).normalized() * global_->speed(global_target_t_);
   // EGO walks its reference in steps of horizon / 20 / v_max.
   const double step = params_.fsm.planning_horizon / 20.0 / limits_.v_max;
   const Vec2 u = (goal_ - start_).normalized();
   return global_->velocity_at_distance((target - start_).dot(u), step);
 }
 
-Vec2 LocalPlanner::local_target(const Vec2& p) const {
+Vec2 LocalPlanner::local_target(const Vec2& p) {
+  return params_.fsm.local_target == "global_reference" ? global_reference_target(p) : line_target(p);
+}
+
+Vec2 LocalPlanner::global_reference_target(const Vec2& p) {
+  const Vec2 u = (goal_ - start_).norm() > 1e-9 ? Vec2((goal_ - start_).normalized()) : Vec2::UnitX();
+  const double h = params_.fsm.planning_horizon;
+  const double step = h / 20.0 / limits_.v_max;
+  const double T = global_->duration();
+  double t = last_progress_t_, closest = 1e300, closest_t = t;
+  for (; t < T; t += step) {
+    const Vec2 at = start_ + u * global_->distance(t);
+    const double d = (at - p).norm();
+    // EGO's corner case: the robot is already a horizon past its last
+    // progress point; the previous target stays.
+    if (t < last_progress_t_ + 1e-5 && d > h) return last_target_;
+    if (d < closest) {
+      closest = d;
+      closest_t = t;
+    }
+    if (d >= h) {
+      last_progress_t_ = closest_t;
+      global_target_t_ = t;
+      return last_target_ = at;
+    }
+  }
+  last_progress_t_ = global_target_t_ = T;
+  return last_target_ = goal_;
+}
+
+Vec2 LocalPlanner::line_target(const Vec2& p) const {
   const Vec2 d = goal_ - start_;
   const double len = d.norm();
   Vec2 target = goal_;
@@ -217,7 +265,7 @@ bool LocalPlanner::replan_current(double t, std::string& why) {
   return false;
 }
 
-PlanResult LocalPlanner::on_collision(double t, double hit_t) {
+PlanResult LocalPlanner::on_collision(double t, double hit_t, const RobotState& robot) {
   std::string why;
   if (plan_from_current_traj(t, why)) {
     state_ = FsmState::ExecTraj;
@@ -226,7 +274,9 @@ PlanResult LocalPlanner::on_collision(double t, double hit_t) {
   if (hit_t - t < params_.safety.emergency_time) {
     // EGO publishes its stop once: a robot already braking keeps braking.
     if (state_ != FsmState::EmergencyStop)
-      traj_ = make_braking_trajectory(traj_->sample(t), t, limits_.a_max);
+      traj_ = params_.fsm.emergency_stop == "hold_position"
+                  ? make_hold_trajectory(robot.p, t)
+                  : make_braking_trajectory(traj_->sample(t), t, limits_.a_max);
     state_ = FsmState::EmergencyStop;
     return ok();
   }
@@ -282,7 +332,7 @@ PlanResult LocalPlanner::step(const PlannerInput& in) {
     if (next_safety_t_ <= t) next_safety_t_ = t + 1.0 / params_.safety.rate_hz;
     const SafetyVerdict v =
         check_trajectory(*traj_, t, limits_.v_max, belief_->occupancy(), params_.safety);
-    if (v.collision) return on_collision(t, v.time);
+    if (v.collision) return on_collision(t, v.time, in.state);
   }
 
   switch (state_) {
@@ -319,6 +369,10 @@ PlanResult LocalPlanner::step(const PlannerInput& in) {
   if (dg < params_.fsm.thresh_no_replan) return keep;
   const bool ended = t >= traj_->end_time();
   if (ended || (in.state.p - traj_start_pos_).norm() >= params_.fsm.thresh_replan) {
+    if (!ended && params_.fsm.replan_in == "next_call") {
+      state_ = FsmState::ReplanTraj;
+      return keep;
+    }
     if (replan_current(t, why)) return ok();
     failed.message = why;
     return failed;

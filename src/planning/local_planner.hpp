@@ -58,6 +58,19 @@ struct FsmParams {
   // speed of EGO's minimum-snap global reference where it reaches the target
   // (EGO), or "v_max" along the start-goal line.
   std::string target_velocity = "global_reference";
+  // The local target: "line", on the start-goal line planning_horizon from
+  // the robot and moved back out of an obstacle; "global_reference", EGO's
+  // search along its global reference (steps of horizon / 20 / v_max from
+  // the last progress, the first point at least the horizon away, kept even
+  // in an obstacle).
+  std::string local_target = "line";
+  // The emergency stop: "brake" at a_max from the reference state, or
+  // "hold_position", EGO's trajectory of identical control points at the
+  // robot's position (the tracking controller brakes as hard as it can).
+  std::string emergency_stop = "brake";
+  // A replan triggered in EXEC_TRAJ runs in the "same_call", or in the
+  // "next_call" from REPLAN_TRAJ (EGO changes state and plans 10 ms later).
+  std::string replan_in = "same_call";
   void describe(ParamTable& t);
 };
 
@@ -98,8 +111,8 @@ class LocalPlanner : public Planner {
   PlanResult plan(const PlannerInput& in) override;
 
   FsmState state() const { return state_; }
-  /// The local target on the straight start-goal line, `planning_horizon` from p.
-  Vec2 local_target(const Vec2& p) const;
+  /// The local target from p (on the line, or EGO's search of its global reference).
+  Vec2 local_target(const Vec2& p);
   const PlannerBelief* belief() const { return belief_.get(); }
   const Perception* perception() const override { return belief_ ? belief_->perception() : nullptr; }
   double cloud_period_s() const override { return belief_ ? belief_->cloud_period_s() : 0.0; }
@@ -113,13 +126,18 @@ class LocalPlanner : public Planner {
                       const std::optional<Vec2>& via);
   /// EGO's planFromCurrentTraj: up to replan_attempts plans from traj_ at t.
   bool plan_from_current_traj(double t, std::string& why);
-  /// What the safety check does on a collision found at `hit_t`.
-  PlanResult on_collision(double t, double hit_t);
+  /// What the safety check does on a collision found at `hit_t`; `robot` is
+  /// where the robot is (EGO's stop holds that position).
+  PlanResult on_collision(double t, double hit_t, const RobotState& robot);
   /// A replan from traj_ at t, and the state it leaves the FSM in (EXEC_TRAJ,
   /// or after a failure REPLAN_TRAJ to retry or GEN_NEW_TRAJ to restart).
   bool replan_current(double t, std::string& why);
   /// The local target's velocity (zero within braking distance of the goal).
   Vec2 target_velocity(const Vec2& target) const;
+  /// The local target on the straight start-goal line, `planning_horizon` from p.
+  Vec2 line_target(const Vec2& p) const;
+  /// EGO's getLocalTarget on its global reference; sets global_target_t_.
+  Vec2 global_reference_target(const Vec2& p);
   /// EGO's random intermediate point for a retried fresh plan from `start`.
   Vec2 random_via(const Vec2& start);
   PlanResult ok();
@@ -137,6 +155,9 @@ class LocalPlanner : public Planner {
   RobotLimits limits_;
   Vec2 start_ = Vec2::Zero(), goal_ = Vec2::Zero();
   std::optional<GlobalReference> global_;  // EGO's global reference, made at reset
+  double last_progress_t_ = 0.0;  // EGO's last progress time on the global reference
+  double global_target_t_ = 0.0;  // where on it the last local target was found
+  Vec2 last_target_ = Vec2::Zero();
   FsmState state_ = FsmState::Init;
   TrajectoryPtr traj_;
   Vec2 traj_start_pos_ = Vec2::Zero();

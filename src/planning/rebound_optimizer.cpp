@@ -218,7 +218,7 @@ ReboundResult ReboundOptimizer::optimize(UniformBspline& spline, const ReboundPr
     if (!tr.stretched) break;
     ++res.reallocations;
     ControlPoints qr = spline.control_points();
-    pin_start_state(qr, spline.ts(), start.p, start.v, start.a);
+    if (params_.pin_start) pin_start_state(qr, spline.ts(), start.p, start.v, start.a);
     const FitReference ref{UniformBspline(qr, spline.ts(), t0).knot_points()};
     CostTerms rt;
     rt.ts = spline.ts();

@@ -1,4 +1,4 @@
-// The emergency stop brakes at a_max (EGO's released code stops dead).
+// The emergency stop brakes at a_max, or holds the position as released EGO does.
 #include <catch2/catch.hpp>
 
 #include "planning/emergency_stop.hpp"
@@ -21,4 +21,16 @@ TEST_CASE("the braking profile stops within v^2 / 2a at deceleration a_max", "[p
     prev_v = s.v;
   }
   CHECK(b.sample(12.0).v.norm() == 0.0);
+}
+
+TEST_CASE("EGO's stop holds the robot's position from the moment it is made", "[planning][stop]") {
+  const Vec2 p(3.0, -1.0);
+  const TrajectoryPtr hold = make_hold_trajectory(p, 5.0);
+  CHECK(hold->start_time() == 5.0);
+  for (double t : {5.0, 5.2, 7.0, 100.0}) {
+    const TrajectoryPoint s = hold->sample(t);
+    CHECK((s.p - p).norm() < 1e-12);
+    CHECK(s.v.norm() < 1e-12);
+    CHECK(s.a.norm() < 1e-12);
+  }
 }

@@ -68,3 +68,68 @@ TEST_CASE("a failed replan is retried while the old trajectory is flown, as rele
   CHECK(state_after_ring("restart", 1) == FsmState::GenNewTraj);
   CHECK(state_after_ring("retry", 5) == FsmState::ReplanTraj);
 }
+
+TEST_CASE("a replan triggered in EXEC_TRAJ runs one call later from REPLAN_TRAJ, as released",
+          "[planning][fsm]") {
+  for (const std::string when : {"next_call", "same_call"}) {
+    INFO(when);
+    LocalPlannerParams lp;
+    lp.fsm.replan_in = when;
+    LocalPlannerVariant v;
+    v.name = "ego";
+    LocalPlanner p(lp, v);
+    PlannerInput in;
+    in.goal = Vec2(20, 0);
+    const Scan free_space = ring_scan(0.0, 0.0);
+    in.scan = &free_space;
+    p.reset(in.state, in.goal, in.limits);
+    PlanResult r = p.plan(in);
+    REQUIRE(r.status == PlanResult::Status::Ok);
+    const TrajectoryPtr traj = r.trajectory;
+    // Fly the plan exactly until the robot is 1.5 m past its start.
+    double t = 0.0;
+    do {
+      t += 0.01;
+      const TrajectoryPoint ref = traj->sample(t);
+      in.t = t;
+      in.state.p = ref.p;
+      in.state.v = ref.v;
+      r = p.plan(in);
+    } while (!r.planned && p.state() == FsmState::ExecTraj && t < 5.0);
+    REQUIRE(in.state.p.norm() >= 1.5);
+    if (when == "same_call") {
+      CHECK(r.planned);
+      CHECK(p.state() == FsmState::ExecTraj);
+    } else {
+      CHECK_FALSE(r.planned);
+      CHECK(p.state() == FsmState::ReplanTraj);
+      in.t = t + 0.01;
+      CHECK(p.plan(in).planned);
+      CHECK(p.state() == FsmState::ExecTraj);
+    }
+  }
+}
+
+TEST_CASE("EGO's local target is the first point of its global reference a horizon away",
+          "[planning][fsm]") {
+  for (const std::string how : {"global_reference", "line"}) {
+    INFO(how);
+    LocalPlannerParams lp;
+    lp.fsm.local_target = how;
+    LocalPlannerVariant v;
+    v.name = "ego";
+    LocalPlanner p(lp, v);
+    RobotState start;
+    p.reset(start, Vec2(20, 0), RobotLimits{});
+    const Vec2 target = p.local_target(Vec2(0, 0));
+    CHECK(target.y() == Approx(0.0).margin(1e-12));
+    if (how == "line") {
+      CHECK(target.x() == Approx(7.5));
+    } else {
+      // Searched in steps of horizon / 20 / v_max = 0.1875 s: at most one
+      // step (at most v_max x 0.1875 = 0.375 m) past the horizon.
+      CHECK(target.x() >= 7.5);
+      CHECK(target.x() <= 7.5 + 0.375);
+    }
+  }
+}

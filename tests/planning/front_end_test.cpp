@@ -1,0 +1,81 @@
+// EGO's front end: the duration of a fresh plan, and the start state held
+// exactly (pinned) or by the least-squares fit only (released).
+#include <catch2/catch.hpp>
+
+#include "planning/front_end.hpp"
+
+using namespace ranav;
+
+TEST_CASE("a short fresh plan lasts sqrt(d / a) as released, 2 sqrt(d / a) rest to rest",
+          "[planning][front_end]") {
+  FrontEndParams p;
+  // 1 m at 2 m/s and 3 m/s^2: shorter than v^2 / a = 4/3 m.
+  CHECK(fresh_plan_duration(1.0, 2.0, 3.0, p) == Approx(2.0 * std::sqrt(1.0 / 3.0)));
+  p.short_plan_duration = "released";
+  CHECK(fresh_plan_duration(1.0, 2.0, 3.0, p) == Approx(std::sqrt(1.0 / 3.0)));
+  // A long one is the trapezoid either way: d / v + v / a.
+  CHECK(fresh_plan_duration(10.0, 2.0, 3.0, p) == Approx(5.0 + 2.0 / 3.0));
+}
+
+TEST_CASE("a pinned fresh plan starts exactly in the start state, the released fit closely",
+          "[planning][front_end]") {
+  FrontEndRequest req;
+  req.t0 = 1.0;
+  req.start = {Vec2(0.5, 0.2), Vec2(1.2, 0.4), Vec2(0.5, -1.0)};
+  req.target = Vec2(7.0, 1.0);
+  req.target_vel = Vec2(2.0, 0.0);
+  FrontEndParams pinned;
+  pinned.pin_start = true;
+  FrontEndParams fitted = pinned;
+  fitted.pin_start = false;
+  const auto a = EgoFrontEnd(pinned).initial_trajectory(req);
+  const auto b = EgoFrontEnd(fitted).initial_trajectory(req);
+  REQUIRE(a);
+  REQUIRE(b);
+  const TrajectoryPoint sa = a->sample(req.t0), sb = b->sample(req.t0);
+  CHECK((sa.p - req.start.p).norm() < 1e-12);
+  CHECK((sa.v - req.start.v).norm() < 1e-12);
+  CHECK((sa.a - req.start.a).norm() < 1e-9);
+  // The least-squares fit misses the start state, by little.
+  const double miss = (sb.p - req.start.p).norm() + (sb.v - req.start.v).norm();
+  CHECK(miss > 1e-6);
+  CHECK((sb.p - req.start.p).norm() < 0.05);
+  CHECK((sb.v - req.start.v).norm() < 0.3);
+}
+
+TEST_CASE("EGO's replan path: the remainder, a quintic to the target, samples every ctrl_pt_dist",
+          "[planning][front_end]") {
+  // The previous plan: a fresh one from rest at the origin to (7.5, 0).
+  FrontEndRequest first;
+  first.target = Vec2(7.5, 0.0);
+  FrontEndParams p;
+  p.pin_start = false;
+  const auto previous = EgoFrontEnd(p).initial_trajectory(first);
+  REQUIRE(previous);
+  // A replan 1 s in, to a target that turned 2 m sideways.
+  FrontEndRequest req;
+  req.t0 = 1.0;
+  req.start = previous->sample(1.0);
+  req.previous = &*previous;
+  req.target = Vec2(8.5, 2.0);
+  p.replan_path = "quintic";
+  const auto quintic = EgoFrontEnd(p).initial_trajectory(req);
+  p.replan_path = "straight";
+  const auto straight = EgoFrontEnd(p).initial_trajectory(req);
+  REQUIRE(quintic);
+  REQUIRE(straight);
+  // Both end at the target (the least-squares fit, its end velocity held at
+  // zero, ends within 0.15 m of it) and leave the start along the remainder.
+  for (const auto* s : {&*quintic, &*straight}) {
+    CHECK((s->sample(s->end_time()).p - req.target).norm() < 0.15);
+    CHECK((s->sample(req.t0).p - req.start.p).norm() < 0.05);
+  }
+  // The quintic leaves the remainder's end smoothly: its path bends less
+  // sharply than the straight segment's corner.
+  const auto max_acc = [](const UniformBspline& s) {
+    double a = 0.0;
+    for (double t = s.start_time(); t <= s.end_time(); t += 0.01) a = std::max(a, s.sample(t).a.norm());
+    return a;
+  };
+  CHECK(max_acc(*quintic) < max_acc(*straight));
+}
