@@ -33,7 +33,13 @@ variants=(
   "rounds|three reallocation rounds|max_reallocations=3|"
   "target|v_max at the local target|target_velocity=v_max|"
   "memory|anchor-pair memory across replans|pair_memory=true|"
-  "former|all of the above: this project's former choices|replan_attempts=1 failed_replan=restart fresh_start_acceleration=measured safety_check_remainder=false safety_outside_map_blocked=false safety_in_every_state=false rebound_trigger=every_evaluation segmentation=control_points guide_failure=fail_plan max_collision_doublings=3 reallocation_stretch=uniform max_reallocations=3 target_velocity=v_max pair_memory=true|"
+  "line_target|the local target on the start-goal line, moved out of obstacles|local_target=line|"
+  "brake|a braking stop at a_max instead of holding the position|emergency_stop=brake|"
+  "same_call|the replan in the call that triggers it|replan_in=same_call|"
+  "pin|Q0..Q2 pinned to the exact start state|pin_start=true|"
+  "short|2 sqrt(d/a) for a short fresh plan|short_plan_duration=trapezoid|"
+  "straight|a straight replan path to the target|replan_path=straight|"
+  "former|all of the above: this project's former choices|replan_attempts=1 failed_replan=restart fresh_start_acceleration=measured safety_check_remainder=false safety_outside_map_blocked=false safety_in_every_state=false rebound_trigger=every_evaluation segmentation=control_points guide_failure=fail_plan max_collision_doublings=3 reallocation_stretch=uniform max_reallocations=3 target_velocity=v_max pair_memory=true local_target=line emergency_stop=brake replan_in=same_call pin_start=true short_plan_duration=trapezoid replan_path=straight|"
   "hull|EGO's per-axis hull test for reallocation (released)|reallocation_check=hull_per_axis|"
   "inflation|inflation without the robot radius (released: point robot, 0.099 m)|inflate_by_robot_radius=false|"
   "box|map box of +-5.5 m cleared per cloud (released)|map_ego_box_half_m=5.5|"
@@ -81,6 +87,6 @@ PY
 )
   shown=${keys:-$sets}
   [[ -n "$keys" && -n "$sets" ]] && shown="$keys $sets"
-  [[ "$name" == former ]] && shown="(the 14 keys above)"
+  [[ "$name" == former ]] && shown="(the 20 keys above)"
   echo "| $what | ${shown:--} | $counts |"
 done

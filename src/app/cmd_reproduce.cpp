@@ -69,7 +69,9 @@ std::vector<std::string> label_noise_sets(double p) {
 /// check of the first 2/3 only with the outside free and none while braking,
 /// the rebound test at every evaluation, runs of control points, a plan
 /// failed by a missing guide path, four repair solves, three uniform
-/// reallocations, v_max at the target and the pair memory.
+/// reallocations, v_max at the target and the pair memory; the target on
+/// the line, a braking stop, the replan in the same call, a pinned start,
+/// the trapezoidal time of a short plan and a straight replan path.
 std::vector<std::string> ego_reimplementation_sets() {
   std::vector<std::string> sets;
   for (const char* s :
@@ -77,7 +79,9 @@ std::vector<std::string> ego_reimplementation_sets() {
         "safety_check_remainder=false", "safety_outside_map_blocked=false",
         "safety_in_every_state=false", "rebound_trigger=every_evaluation",
         "segmentation=control_points", "guide_failure=fail_plan", "max_collision_doublings=3",
-        "max_reallocations=3", "reallocation_stretch=uniform", "target_velocity=v_max", "pair_memory=true"})
+        "max_reallocations=3", "reallocation_stretch=uniform", "target_velocity=v_max", "pair_memory=true",
+        "local_target=line", "emergency_stop=brake", "replan_in=same_call", "pin_start=true",
+        "short_plan_duration=trapezoid", "replan_path=straight"})
     sets.push_back(std::string("planner.ego.") + s);
   return sets;
 }

@@ -29,17 +29,17 @@ struct FrontEndParams {
   double replan_sample_dt = 0.02;  // s between samples of the previous trajectory's remainder
   // Q0..Q2 set to reproduce the start state exactly after the least-squares
   // fit (and in refinement); EGO keeps the fit, which holds it closely only.
-  bool pin_start = true;
+  bool pin_start = false;
   // A fresh plan shorter than v_max^2 / a_max lasts "trapezoid" 2 sqrt(d / a_max)
   // (rest to rest at a_max) or "released" sqrt(d / a_max), as EGO computes it.
-  std::string short_plan_duration = "trapezoid";
+  std::string short_plan_duration = "released";
   // A replan's initial path after the previous trajectory's remainder:
   // "straight" to the target, resampled into equal pieces of about
   // ctrl_pt_dist; or "quintic", EGO's: a quintic from the remainder's end
   // state to the target over 2 |d| / v_max, the whole resampled every
   // ctrl_pt_dist with the target appended, and a fresh polynomial instead
   // when that path has more than 3 x horizon / ctrl_pt_dist points.
-  std::string replan_path = "straight";
+  std::string replan_path = "quintic";
   double planning_horizon = 7.5;  // for that limit (set from the FSM's, not a --set key)
   void describe(ParamTable& t);
 };

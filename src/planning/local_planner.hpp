@@ -63,14 +63,14 @@ struct FsmParams {
   // search along its global reference (steps of horizon / 20 / v_max from
   // the last progress, the first point at least the horizon away, kept even
   // in an obstacle).
-  std::string local_target = "line";
+  std::string local_target = "global_reference";
   // The emergency stop: "brake" at a_max from the reference state, or
   // "hold_position", EGO's trajectory of identical control points at the
   // robot's position (the tracking controller brakes as hard as it can).
-  std::string emergency_stop = "brake";
+  std::string emergency_stop = "hold_position";
   // A replan triggered in EXEC_TRAJ runs in the "same_call", or in the
   // "next_call" from REPLAN_TRAJ (EGO changes state and plans 10 ms later).
-  std::string replan_in = "same_call";
+  std::string replan_in = "next_call";
   void describe(ParamTable& t);
 };
 

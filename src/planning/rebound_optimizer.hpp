@@ -54,7 +54,7 @@ struct ReboundParams {
   // also act on the new control points near them.
   bool pair_memory = false;
   // Refinement pins Q0..Q2 to the start state (set from FrontEndParams::pin_start).
-  bool pin_start = true;
+  bool pin_start = false;
   double pair_memory_radius = 1.0;  // m, a remembered pair acts on control points this close to its p
   void describe(ParamTable& t);
 };

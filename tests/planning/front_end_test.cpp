@@ -9,6 +9,7 @@ using namespace ranav;
 TEST_CASE("a short fresh plan lasts sqrt(d / a) as released, 2 sqrt(d / a) rest to rest",
           "[planning][front_end]") {
   FrontEndParams p;
+  p.short_plan_duration = "trapezoid";
   // 1 m at 2 m/s and 3 m/s^2: shorter than v^2 / a = 4/3 m.
   CHECK(fresh_plan_duration(1.0, 2.0, 3.0, p) == Approx(2.0 * std::sqrt(1.0 / 3.0)));
   p.short_plan_duration = "released";

@@ -28,8 +28,9 @@ TEST_CASE("rebound pushes a spline out of an obstacle to about dist0", "[plannin
   INFO("distance from the obstacle surface " << d);
   CHECK(d >= 0.5 * rp.optimizer.dist0);
   WARN("rebound: distance from the surface " << d << " m, rebounds " << r.rebounds);
-  // the ends did not move
-  CHECK((s.position(s.start_time()) - p0).norm() < 1e-9);
+  // The ends did not move: the start only as far as the refinement's
+  // least-squares refit lets it (EGO does not pin it; pinned: exactly).
+  CHECK((s.position(s.start_time()) - p0).norm() < 1e-3);
   CHECK((s.position(s.end_time()) - p1).norm() < 0.05);
   CHECK(s.max_velocity(16) <= 1.05 * prob.v_max);
   CHECK(s.max_acceleration() <= 1.05 * prob.a_max);
@@ -58,4 +59,23 @@ TEST_CASE("a spline that cannot leave the obstacle fails the plan", "[planning][
   prob.grid = &g;
   const ReboundResult r = opt.optimize(s, prob);
   CHECK(r.status != ReboundStatus::Ok);
+}
+
+TEST_CASE("with a pinned start the refinement keeps the start exactly", "[planning][rebound]") {
+  const OccupancyGrid g = test::disc_grid(Vec2(5.0, 0.3), 1.0);
+  UniformBspline s = test::straight_spline(10.0);
+  ReboundParams rp;
+  rp.pin_start = true;
+  AnchorPairParams ap;
+  ap.check_fraction = 1.0;
+  ReboundOptimizer opt(rp, ap);
+  ReboundProblem prob;
+  prob.grid = &g;
+  const TrajectoryPoint p0 = s.sample(s.start_time());
+  const ReboundResult r = opt.optimize(s, prob);
+  REQUIRE(r.status == ReboundStatus::Ok);
+  REQUIRE(r.reallocations == 1);
+  const TrajectoryPoint p1 = s.sample(s.start_time());
+  CHECK((p1.p - p0.p).norm() < 1e-9);
+  CHECK((p1.v - p0.v).norm() < 1e-9);
 }

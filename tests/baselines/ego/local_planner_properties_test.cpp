@@ -30,7 +30,13 @@ nlohmann::json former_back_end() {
           {"max_reallocations", 3},
           {"reallocation_stretch", "uniform"},
           {"target_velocity", "v_max"},
-          {"pair_memory", true}};
+          {"pair_memory", true},
+          {"local_target", "line"},
+          {"emergency_stop", "brake"},
+          {"replan_in", "same_call"},
+          {"pin_start", true},
+          {"short_plan_duration", "trapezoid"},
+          {"replan_path", "straight"}};
 }
 
 }  // namespace
@@ -44,8 +50,8 @@ TEST_CASE("ego keeps at least dist0 from static obstacles on open ground", "[ego
   // every evaluation; docs/deviations.md). Released EGO keeps no pairs: each replan
   // starts from a trajectory that no longer collides and gets none,
   // smoothing erodes the clearance, and three solves stop at lambda_c = 2.
-  // Its robot still passes free (measured with the released default: 0.09 m
-  // at the wall, 0.33 m at the tree, 0.36 m at the block).
+  // Its robot still passes free (measured with the released default: 0.21 m
+  // at the wall, 0.37 m at the tree, 0.25 m at the block).
   const double dist0 = 0.5;  // EGO's released clearance
   const std::vector<Scenario> scenes = {test::wall_scene(), test::single_object_scene("unit_tree", SemanticClass::Tree),
                                         test::block_scene()};
