@@ -1,20 +1,22 @@
 // The replanning FSM that ego, ranav-rastar and ranav share: EGO-Planner's
 // state machine (Zhou et al., RA-L 2021; shared/notes/ego-planner.md step 5)
-// with its defects fixed (simulated time only, a braking profile for the
-// emergency stop). The planners differ only in the strategy objects it is
-// built with: the planner's belief (occupancy only, or with perception and risk),
+// with its released behaviour by default (docs/deviations.md) and simulated
+// time only. The planners differ only in the strategy objects it is built
+// with: the planner's belief (occupancy only, or with perception and risk),
 // the front end and the back-end configuration.
 //
 // States: INIT, WAIT_TARGET, GEN_NEW_TRAJ, REPLAN_TRAJ, EXEC_TRAJ,
 // EMERGENCY_STOP. Every call (rate_hz, 100 Hz) checks the execution: no
 // replan within thresh_no_replan of the goal; a replan once thresh_replan has
-// been travelled since the current trajectory's start, starting from that
-// trajectory evaluated now. The safety check (20 Hz) samples the first 2/3
-// of the trajectory (the rest once past it); on a collision it replans with
-// up to three attempts (EGO's planFromCurrentTraj: the previous trajectory's
-// remainder, a fresh polynomial from its state, a random one), and if they
-// fail with the collision closer than emergency_time the robot brakes at
-// a_max. A failed replan is retried while the old trajectory is flown.
+// been travelled since the current trajectory's start, in the next call from
+// REPLAN_TRAJ, starting from that trajectory evaluated then. The safety check
+// (20 Hz) samples the first 2/3 of the trajectory (the rest once past it); on
+// a collision it replans with up to three attempts (EGO's
+// planFromCurrentTraj: the previous trajectory's remainder, a fresh
+// polynomial from its state, a random one), and if they fail with the
+// collision closer than emergency_time the robot stops (holds its position,
+// or brakes at a_max). A failed replan is retried while the old trajectory is
+// flown.
 #pragma once
 #include <memory>
 #include <optional>
