@@ -43,25 +43,22 @@ NonUniformBspline lengthen_time(const UniformBspline& spline, double ratio) {
 }
 
 double hull_feasibility_ratio(const UniformBspline& spline, const TimeReallocationParams& params) {
-  const double v_lim = params.v_max * (1.0 + params.tolerance) + 1e-4;
-  const double a_lim = params.a_max * (1.0 + params.tolerance) + 1e-4;
-  // EGO starts both maxima at -1: a limit nobody exceeds contributes
+  // The largest per-axis magnitude of the hull points above `limit`; EGO
+  // starts it at -1, so a limit nobody exceeds contributes
   // max(-1 / v_max, sqrt(1 / a_max)) to the ratio, as released.
-  double v_worst = -1.0, a_worst = -1.0;
-  bool feasible = true;
-  const ControlPoints v = spline.velocity_control_points();
-  for (int i = 0; i < v.cols(); ++i)
-    if (v.col(i).cwiseAbs().maxCoeff() > v_lim) {
-      feasible = false;
-      v_worst = std::max(v_worst, v.col(i).cwiseAbs().maxCoeff());
+  const auto worst_above = [](const ControlPoints& hull, double limit) {
+    double worst = -1.0;
+    for (int i = 0; i < hull.cols(); ++i) {
+      const double m = hull.col(i).cwiseAbs().maxCoeff();
+      if (m > limit) worst = std::max(worst, m);
     }
-  const ControlPoints a = spline.acceleration_control_points();
-  for (int i = 0; i < a.cols(); ++i)
-    if (a.col(i).cwiseAbs().maxCoeff() > a_lim) {
-      feasible = false;
-      a_worst = std::max(a_worst, a.col(i).cwiseAbs().maxCoeff());
-    }
-  if (feasible) return 1.0;
+    return worst;
+  };
+  const double v_worst = worst_above(spline.velocity_control_points(),
+                                     params.v_max * (1.0 + params.tolerance) + 1e-4);
+  const double a_worst = worst_above(spline.acceleration_control_points(),
+                                     params.a_max * (1.0 + params.tolerance) + 1e-4);
+  if (v_worst < 0.0 && a_worst < 0.0) return 1.0;
   return std::max(v_worst / params.v_max, std::sqrt(std::abs(a_worst) / params.a_max));
 }
 

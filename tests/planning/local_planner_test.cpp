@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <memory>
 
 #include "planning/local_planner.hpp"
 
@@ -29,29 +30,39 @@ Scan ring_scan(double t, double ring) {
   return s;
 }
 
+/// An ego planner with `lp` that has made its first plan at t = 0 from rest
+/// at the origin in free space towards (20, 0); `in` is left set up for it.
+std::unique_ptr<LocalPlanner> ego_after_first_plan(const LocalPlannerParams& lp, PlannerInput& in,
+                                                   const Scan& free_space, PlanResult& first) {
+  LocalPlannerVariant v;
+  v.name = "ego";
+  auto p = std::make_unique<LocalPlanner>(lp, v);
+  in.goal = Vec2(20, 0);
+  in.scan = &free_space;
+  p->reset(in.state, in.goal, in.limits);
+  first = p->plan(in);
+  REQUIRE(first.status == PlanResult::Status::Ok);
+  REQUIRE(p->state() == FsmState::ExecTraj);
+  return p;
+}
+
 /// The ego FSM's state after a plan in free space, a ring of wall 3 m away
 /// (found by the safety check 1.5 s or more before the robot would reach it)
 /// and `calls` more calls at 100 Hz.
 FsmState state_after_ring(const std::string& failed_replan, int calls) {
   LocalPlannerParams lp;
   lp.fsm.failed_replan = failed_replan;
-  LocalPlannerVariant v;
-  v.name = "ego";
-  LocalPlanner p(lp, v);
   PlannerInput in;
-  in.goal = Vec2(20, 0);
+  PlanResult first;
   const Scan free_space = ring_scan(0.0, 0.0);
-  in.scan = &free_space;
-  p.reset(in.state, in.goal, in.limits);
-  REQUIRE(p.plan(in).status == PlanResult::Status::Ok);
-  REQUIRE(p.state() == FsmState::ExecTraj);
+  const std::unique_ptr<LocalPlanner> p = ego_after_first_plan(lp, in, free_space, first);
   const Scan walled = ring_scan(0.05, 3.0);
   in.scan = &walled;
   for (int k = 0; k <= calls; ++k) {
     in.t = 0.05 + 0.01 * k;
-    p.plan(in);
+    p->plan(in);
   }
-  return p.state();
+  return p->state();
 }
 
 }  // namespace
@@ -75,16 +86,10 @@ TEST_CASE("a replan triggered in EXEC_TRAJ runs one call later from REPLAN_TRAJ,
     INFO(when);
     LocalPlannerParams lp;
     lp.fsm.replan_in = when;
-    LocalPlannerVariant v;
-    v.name = "ego";
-    LocalPlanner p(lp, v);
     PlannerInput in;
-    in.goal = Vec2(20, 0);
+    PlanResult r;
     const Scan free_space = ring_scan(0.0, 0.0);
-    in.scan = &free_space;
-    p.reset(in.state, in.goal, in.limits);
-    PlanResult r = p.plan(in);
-    REQUIRE(r.status == PlanResult::Status::Ok);
+    const std::unique_ptr<LocalPlanner> p = ego_after_first_plan(lp, in, free_space, r);
     const TrajectoryPtr traj = r.trajectory;
     // Fly the plan exactly until the robot is 1.5 m past its start.
     double t = 0.0;
@@ -94,18 +99,18 @@ TEST_CASE("a replan triggered in EXEC_TRAJ runs one call later from REPLAN_TRAJ,
       in.t = t;
       in.state.p = ref.p;
       in.state.v = ref.v;
-      r = p.plan(in);
-    } while (!r.planned && p.state() == FsmState::ExecTraj && t < 5.0);
+      r = p->plan(in);
+    } while (!r.planned && p->state() == FsmState::ExecTraj && t < 5.0);
     REQUIRE(in.state.p.norm() >= 1.5);
     if (when == "same_call") {
       CHECK(r.planned);
-      CHECK(p.state() == FsmState::ExecTraj);
+      CHECK(p->state() == FsmState::ExecTraj);
     } else {
       CHECK_FALSE(r.planned);
-      CHECK(p.state() == FsmState::ReplanTraj);
+      CHECK(p->state() == FsmState::ReplanTraj);
       in.t = t + 0.01;
-      CHECK(p.plan(in).planned);
-      CHECK(p.state() == FsmState::ExecTraj);
+      CHECK(p->plan(in).planned);
+      CHECK(p->state() == FsmState::ExecTraj);
     }
   }
 }
