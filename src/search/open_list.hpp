@@ -47,6 +47,23 @@ inline OpenEntry<uint64_t> best_first_entry(double f, double g, uint32_t index) 
 /// the others are stale.
 inline bool carries_g(const OpenEntry<uint64_t>& e, double g) { return e.k2 == ~order_bits(g); }
 
+/// The children of slot i of a 4-ary heap lie at 4 i + 1 .. 4 i + 4.
+constexpr size_t kOpenListArity = 4;
+
+/// The child of slot i of a 4-ary heap in PopsLater order that pops first,
+/// or heap.size() when slot i has no child.
+template <class E>
+size_t first_child(const std::vector<E>& heap, size_t i) {
+  const size_t n = heap.size();
+  const size_t child = kOpenListArity * i + 1;
+  if (child >= n) return n;
+  size_t best = child;
+  const size_t end = std::min(child + kOpenListArity, n);
+  for (size_t c = child + 1; c < end; ++c)
+    if (PopsLater{}(heap[best], heap[c])) best = c;
+  return best;
+}
+
 /// A 4-ary heap of OpenEntry<Key> in PopsLater order: half the depth of a
 /// binary heap, so a pop (most of a search's open-list time) moves an entry
 /// half as many levels, and a node's four children lie side by side in
@@ -63,7 +80,7 @@ class OpenList {
     size_t i = heap_.size();
     heap_.push_back(e);
     while (i > 0) {
-      const size_t parent = (i - 1) / kArity;
+      const size_t parent = (i - 1) / kOpenListArity;
       if (!pops_before(e, heap_[parent])) break;
       heap_[i] = heap_[parent];
       i = parent;
@@ -81,23 +98,13 @@ class OpenList {
     if (n == 0) return first;
     // Sift `last` down from the root along the children that pop first.
     size_t i = 0;
-    for (;;) {
-      const size_t child = kArity * i + 1;
-      if (child >= n) break;
-      size_t best = child;
-      const size_t end = std::min(child + kArity, n);
-      for (size_t c = child + 1; c < end; ++c)
-        if (pops_before(heap_[c], heap_[best])) best = c;
-      if (!pops_before(heap_[best], last)) break;
+    for (size_t best; (best = first_child(heap_, i)) < n && pops_before(heap_[best], last); i = best)
       heap_[i] = heap_[best];
-      i = best;
-    }
     heap_[i] = last;
     return first;
   }
 
  private:
-  static constexpr size_t kArity = 4;
   static bool pops_before(const Entry& a, const Entry& b) { return PopsLater{}(b, a); }
   std::vector<Entry> heap_;
 };

@@ -117,7 +117,7 @@ RAStarResult RiskInformedAStar::search(const Grid2D<uint8_t>& occ, const RiskGri
   int offset[kGridMoveCount];
   grid_move_offsets(occ.width(), offset);
   nodes_.begin_search(occ.size());
-  open_.clear();
+  open_.begin_search(occ.size());
 
   const uint32_t s_idx = static_cast<uint32_t>(occ.index(start));
   const uint32_t goal_idx = static_cast<uint32_t>(occ.index(goal));
@@ -125,10 +125,9 @@ RAStarResult RiskInformedAStar::search(const Grid2D<uint8_t>& occ, const RiskGri
   open_.push(best_first_entry(price.heuristic(start.x, start.y, occ.cell_center(start)), 0.0, s_idx));
 
   while (!open_.empty()) {
+    // Every entry is a reached, open node's own (its key updated in place).
     const OpenEntry<uint64_t> e = open_.pop();
     auto& cur = nodes_[e.index];
-    // Stale entry: closed, or the node got a strictly smaller g after this push.
-    if (cur.closed || !carries_g(e, cur.g)) continue;
     if (e.index == goal_idx) {
       out.status = SearchStatus::Found;
       trace_path(occ, goal_idx, out);
@@ -156,7 +155,11 @@ RAStarResult RiskInformedAStar::search(const Grid2D<uint8_t>& occ, const RiskGri
       const int nx = c.x + kGridMoves[k].dx, ny = c.y + kGridMoves[k].dy;
       const double f = price.priority(g_new, ni, nx, ny, p_curr, occ.cell_center({nx, ny}));
       nodes_.reach(ni, g_new, static_cast<int32_t>(e.index));
-      open_.push(best_first_entry(f, g_new, ni));
+      // A reached node that is not closed has its entry in the list.
+      if (seen)
+        open_.update(best_first_entry(f, g_new, ni));
+      else
+        open_.push(best_first_entry(f, g_new, ni));
     }
   }
   out.message = "goal unreachable from start";

@@ -16,9 +16,10 @@
 // Deterministic tie-breaking: the open list (open_list.hpp) pops the smallest
 // f; among equal f the largest g; then the smallest row-major cell index.
 // Neighbours come from the grid graph (grid_graph.hpp: the same moves and
-// corner rule as A* and D* Lite). A binary heap with stale-entry skipping and
-// per-cell arrays reused between searches (node_store.hpp) keep a search as
-// cheap as a plain A*.
+// corner rule as A* and D* Lite). An indexed heap that updates a node's key in
+// place (indexed_open_list.hpp: the same pop order as the stale-skipping heap
+// of A*, without the stale pops) and per-cell arrays reused between searches
+// (node_store.hpp) keep a search as cheap as a plain A*.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -31,7 +32,7 @@
 #include "search/grid_graph.hpp"
 #include "search/grid_path.hpp"
 #include "search/node_store.hpp"
-#include "search/open_list.hpp"
+#include "search/indexed_open_list.hpp"
 #include "search/rastar_params.hpp"
 
 namespace ranav {
@@ -65,7 +66,7 @@ class RiskInformedAStar {
 
   RAStarParams params_;
   NodeStore<double> nodes_;
-  OpenList<uint64_t> open_;
+  IndexedOpenList<uint64_t> open_;
   std::vector<RiskSample> resampled_;  // risk at occupancy cell centres when the geometries differ
 };
 
