@@ -49,6 +49,7 @@ struct StepPricing {
   const std::vector<DynamicObstacleState>& dynamic;
   const RAStarParams& params;
   RAStarMode mode;
+  bool octile;  // the heuristic, read once: params.octile() compares strings
   Cell goal;
   Vec2 p_goal;
   double res;
@@ -56,7 +57,7 @@ struct StepPricing {
 
   // The heuristic h of eq. 9: the Euclidean distance (paper) or the octile distance.
   double heuristic(int x, int y, const Vec2& p) const {
-    if (!params.octile()) return (p_goal - p).norm();
+    if (!octile) return (p_goal - p).norm();
     const int dx = std::abs(x - goal.x), dy = std::abs(y - goal.y);
     return res * std::max(dx, dy) + (diag - res) * std::min(dx, dy);
   }
@@ -111,8 +112,8 @@ RAStarResult RiskInformedAStar::search(const Grid2D<uint8_t>& occ, const RiskGri
 
   const RiskLookup lookup = risk_lookup(occ, risk, resampled_);
   const double res = occ.resolution();
-  const StepPricing price{occ,  lookup, dynamic, params_, params_.mode_enum(), goal, occ.cell_center(goal),
-                          res,  res * std::sqrt(2.0)};
+  const StepPricing price{occ,  lookup, dynamic, params_, params_.mode_enum(), params_.octile(), goal,
+                          occ.cell_center(goal), res, res * std::sqrt(2.0)};
   const GridGraph graph(occ, CellRule::Occupancy);
   int offset[kGridMoveCount];
   grid_move_offsets(occ.width(), offset);
