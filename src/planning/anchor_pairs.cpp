@@ -14,6 +14,10 @@ void AnchorPairParams::describe(ParamTable& t) {
   t.add("guide_failure", guide_failure,
         "when a run of colliding control points has no guide path: keep the other runs' pairs, or "
         "fail the plan (EGO: keep_pairs)", {"keep_pairs", "fail_plan"});
+  t.add("new_pairs", new_pairs,
+        "pairs added during a plan: for the new points only, at the first crossing; or as released, "
+        "for every point of a run holding a new point, middle-first, and a repair built anew (EGO: "
+        "released)", {"new_points", "released"});
   t.add("segmentation", segmentation,
         "how a plan's first build finds colliding runs: on the control polygon's edges (EGO) or at "
         "the control points", {"polygon_edges", "control_points"});
@@ -116,9 +120,20 @@ bool AnchorPairBuilder::build(const ControlPoints& q, const OccupancyGrid& grid,
                                  open_run)
             : find_collision_segments(q, grid, kBsplineDegree, last_checked(n), open_run);
   const bool keep = params_.guide_failure == "keep_pairs";
+  // Released EGO's rebound: a run with a new point is paired whole, as an edge run is.
+  const bool whole_runs = only_new && params_.new_pairs == "released";
+  const auto holds_new = [&](const CollisionSegment& s) {
+    for (int j = s.in + 1; j < s.out; ++j)
+      if ((*only_new)[j]) return true;
+    return false;
+  };
   bool ok = true;
   for (const auto& s : segs) {
-    if (!pairs_for_segment(q, grid, s, pairs, count, only_new, edges) && !keep) ok = false;
+    if (whole_runs && !holds_new(s)) continue;
+    if (!pairs_for_segment(q, grid, s, pairs, count, whole_runs ? nullptr : only_new,
+                           edges || whole_runs) &&
+        !keep)
+      ok = false;
   }
   if (added) *added = count;
   return ok;

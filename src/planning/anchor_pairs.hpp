@@ -27,8 +27,16 @@ struct AnchorPairParams {
   // two free samples, gives pairs to the bounding free points too and meets
   // the guide path middle-first (EGO's initControlPoints); "control_points"
   // tests the points only and pairs the points strictly inside a run. The
-  // rebound's and the repair's builds test points (as EGO's rebound does).
+  // rebound's builds test points (as EGO's rebound does).
   std::string segmentation = "polygon_edges";
+  // The pairs added during a plan: "new_points" gives pairs only to the
+  // control points no pair accounts for, strictly inside their runs, at the
+  // first crossing of the guide path (in the rebound and in the repair
+  // after a colliding solve); "released" as EGO: the rebound pairs every
+  // point of a run that holds a new point, its free ends included, meeting
+  // the guide path middle-first, and the repair builds anew as the first
+  // build does (segmentation), on top of the pairs already there.
+  std::string new_pairs = "new_points";
   void describe(ParamTable& t);
 };
 
@@ -65,7 +73,8 @@ class AnchorPairBuilder {
   /// Adds pairs to `pairs` (size N) for every collision segment among the
   /// free control points of `q` (the first and last kBsplineDegree are fixed
   /// and only the first check_fraction is examined). Only control points in
-  /// `only_new` (when not null: entry j != 0) get pairs. Returns false when a
+  /// `only_new` (when not null: entry j != 0) get pairs; with new_pairs =
+  /// "released" every point of a run that holds one does. Returns false when a
   /// guide path cannot be found (the plan fails), true otherwise; `added`
   /// counts the pairs added; `open_run` is set when a run has no free point
   /// after it. With guide_failure = "keep_pairs" a missing guide path only

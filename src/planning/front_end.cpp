@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "planning/global_reference.hpp"
 #include "planning/rebound_optimizer.hpp"
 #include "trajectory/bspline_fit.hpp"
 
@@ -24,6 +25,9 @@ void FrontEndParams::describe(ParamTable& t) {
   t.add("replan_path", replan_path,
         "a replan's path after the remainder: straight to the target, or EGO's quintic (EGO: "
         "quintic)", {"straight", "quintic"});
+  t.add("random_retry_path", random_retry_path,
+        "the random retry's path: two quintics meeting at the point, or EGO's minimum-snap "
+        "polynomial through it (EGO: min_snap)", {"two_quintics", "min_snap"});
 }
 
 double polyline_length(const std::vector<Vec2>& pts) {
@@ -126,15 +130,19 @@ std::optional<UniformBspline> EgoFrontEnd::initial_trajectory(const FrontEndRequ
 std::optional<UniformBspline> EgoFrontEnd::fresh(const FrontEndRequest& req,
                                                  double ts_nominal) const {
   if (req.via) {
-    // EGO's retry through a random point. EGO fits one minimum-snap
-    // polynomial through the three points with half the time on each side;
-    // here two quintics meet at the point with the mean velocity.
+    // EGO's retry through a random point (FrontEndParams::random_retry_path).
     const Vec2& via = *req.via;
-    const double dist = (via - req.start.p).norm() + (req.target - via).norm();
+    const bool min_snap = params_.random_retry_path == "min_snap";
+    const double dist = min_snap ? (req.target - req.start.p).norm()
+                                 : (via - req.start.p).norm() + (req.target - via).norm();
     const double T = std::max(fresh_plan_duration(dist, req.v_max, req.a_max, params_), 1e-3);
-    const Vec2 v_via = (req.target - req.start.p) / T;
-    const Quintic first(req.start.p, req.start.v, req.start.a, via, v_via, Vec2::Zero(), 0.5 * T);
-    const Quintic second(via, v_via, Vec2::Zero(), req.target, req.target_vel, Vec2::Zero(), 0.5 * T);
+    Vec2 v_via = (req.target - req.start.p) / T, a_via = Vec2::Zero();
+    if (min_snap)
+      for (int k = 0; k < 2; ++k)
+        min_snap_via(0.5 * T, 0.5 * T, req.start.p(k), req.start.v(k), req.start.a(k), via(k),
+                     req.target(k), req.target_vel(k), 0.0, v_via(k), a_via(k));
+    const Quintic first(req.start.p, req.start.v, req.start.a, via, v_via, a_via, 0.5 * T);
+    const Quintic second(via, v_via, a_via, req.target, req.target_vel, Vec2::Zero(), 0.5 * T);
     const int k = 2 * std::max((params_.min_segments + 1) / 2, static_cast<int>(std::ceil(0.5 * T / ts_nominal)));
     const double ts = T / k;
     std::vector<Vec2> pts;

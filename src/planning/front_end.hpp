@@ -40,6 +40,11 @@ struct FrontEndParams {
   // ctrl_pt_dist with the target appended, and a fresh polynomial instead
   // when that path has more than 3 x horizon / ctrl_pt_dist points.
   std::string replan_path = "quintic";
+  // The random retry's path through its point: "two_quintics" meeting there
+  // at the mean velocity, over the time of the path through the point; or
+  // "min_snap", EGO's one minimum-snap polynomial, half of the straight
+  // plan's time on each side (the point's velocity and acceleration free).
+  std::string random_retry_path = "two_quintics";
   double planning_horizon = 7.5;  // for that limit (set from the FSM's, not a --set key)
   void describe(ParamTable& t);
 };

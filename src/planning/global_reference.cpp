@@ -52,6 +52,21 @@ double quintic_snap_cost(double T, double s0, double v0, double a0, double s1, d
   return d.dot(snap_hessian(T) * d);
 }
 
+void min_snap_via(double T1, double T2, double s0, double v0, double a0, double s1, double s2,
+                  double v2, double a2, double& v1, double& a1) {
+  // The cost d1' H1 d1 + d2' H2 d2 is quadratic in x = (v1, a1), which sit
+  // at rows 4-5 of the first piece's states and 1-2 of the second's.
+  const Eigen::Matrix<double, 6, 6> H1 = snap_hessian(T1), H2 = snap_hessian(T2);
+  Eigen::Matrix<double, 6, 1> d1, d2;
+  d1 << s0, v0, a0, s1, 0.0, 0.0;
+  d2 << s1, 0.0, 0.0, s2, v2, a2;
+  const Eigen::Matrix2d A = H1.block<2, 2>(4, 4) + H2.block<2, 2>(1, 1);
+  const Eigen::Vector2d b = H1.block<2, 6>(4, 0) * d1 + H2.block<2, 6>(1, 0) * d2;
+  const Eigen::Vector2d x = A.ldlt().solve(-b);
+  v1 = x(0);
+  a1 = x(1);
+}
+
 GlobalReference::GlobalReference(const Vec2& start, const Vec2& goal, double v_max, double v0,
                                  double a0) {
   const double L = (goal - start).norm();

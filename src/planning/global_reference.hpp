@@ -44,4 +44,11 @@ class GlobalReference {
 /// (s0, v0, a0) and (s1, v1, a1).
 double quintic_snap_cost(double T, double s0, double v0, double a0, double s1, double v1, double a1);
 
+/// One axis of a two-piece minimum-snap polynomial through a via point (EGO's
+/// random retry): the speed v1 and acceleration a1 at the via s1 that minimise
+/// the snap of the quintics of durations T1 and T2 from (s0, v0, a0) through
+/// s1 to (s2, v2, a2).
+void min_snap_via(double T1, double T2, double s0, double v0, double a0, double s1, double s2,
+                  double v2, double a2, double& v1, double& a1);
+
 }  // namespace ranav

@@ -27,6 +27,9 @@ void FsmParams::describe(ParamTable& t) {
   t.add("random_retry_scale", random_retry_scale,
         "lateral range of that point as a fraction of |start - target|, before EGO's growth with the "
         "failure count (EGO: 0.8)", 0, 10);
+  t.add("failure_count", failure_count,
+        "the random retry's failure count: every failed plan adds one, or as released a failed "
+        "rebound solve sets it to -1 (EGO: released)", {"every_failure", "released"});
   t.add("replan_attempts", replan_attempts,
         "attempts of a replan from the current trajectory: its remainder, a fresh polynomial from its "
         "state, a random one (EGO: 3)", 1, 3);
@@ -173,12 +176,14 @@ PlanResult LocalPlanner::ok() {
   return r;
 }
 
+double random_retry_growth(int n) { return 0.989 - 0.978 / (n + 0.989); }
+
 Vec2 LocalPlanner::random_via(const Vec2& start) {
   const Vec2 target = local_target(start);
   const Vec2 d = target - start;
   const Vec2 side = d.norm() > 0.0 ? Vec2(-d.y(), d.x()) / d.norm() : Vec2(0.0, 1.0);
   // EGO's growth: about half the range after one failure, nearly all of it after many.
-  const double growth = 0.989 - 0.978 / (consecutive_failures_ + 0.989);
+  const double growth = random_retry_growth(consecutive_failures_);
   const double u = rng_.uniform01() - 0.5;
   return 0.5 * (start + target) + u * d.norm() * params_.fsm.random_retry_scale * growth * side;
 }
@@ -186,8 +191,14 @@ Vec2 LocalPlanner::random_via(const Vec2& start) {
 bool LocalPlanner::make_plan(double t, const TrajectoryPoint& start, bool replan, std::string& why,
                              const std::optional<Vec2>& via) {
   planned_ = true;
+  solve_failed_ = false;
   const bool made = make_plan_once(t, start, replan, why, via);
-  consecutive_failures_ = made ? 0 : consecutive_failures_ + 1;
+  if (made)
+    consecutive_failures_ = 0;
+  else if (solve_failed_ && params_.fsm.failure_count == "released")
+    consecutive_failures_ = -1;  // EGO's planner manager, after a failed rebound solve
+  else
+    ++consecutive_failures_;
   return made;
 }
 
@@ -238,6 +249,7 @@ bool LocalPlanner::make_plan_once(double t, const TrajectoryPoint& start, bool r
   const ReboundResult r = back_end_->optimize(*spline, problem);
   if (r.status != ReboundStatus::Ok) {
     why = std::string("back end: ") + to_string(r.status);
+    solve_failed_ = r.status != ReboundStatus::CollisionAfterRefine;
     return false;
   }
   traj_ = std::make_shared<UniformBspline>(std::move(*spline));

@@ -47,6 +47,12 @@ struct FsmParams {
   // x |start - target|, n the consecutive failures).
   bool random_retry = true;
   double random_retry_scale = 0.8;
+  // That count n: "every_failure" counts every failed plan; "released" as
+  // EGO's planner manager, where a failed rebound solve sets n = -1 and only
+  // other failures add one, so that a retry after a failed solve has
+  // 0.989 - 0.978 / (-1 + 0.989) = 89.9 times the scale (its point up to
+  // 36 |start - target| aside).
+  std::string failure_count = "every_failure";
   // Attempts of a replan from the current trajectory before it counts as
   // failed (EGO's planFromCurrentTraj: 3; 1 = the remainder only).
   int replan_attempts = 3;
@@ -101,6 +107,10 @@ struct LocalPlannerVariant {
 enum class FsmState { Init, WaitTarget, GenNewTraj, ReplanTraj, ExecTraj, EmergencyStop };
 const char* to_string(FsmState s);
 
+/// EGO's growth of the random retry's offset with the failure count n:
+/// 0.989 - 0.978 / (n + 0.989).
+double random_retry_growth(int n);
+
 /// The shared local planner.
 class LocalPlanner : public Planner {
  public:
@@ -113,6 +123,8 @@ class LocalPlanner : public Planner {
   PlanResult plan(const PlannerInput& in) override;
 
   FsmState state() const { return state_; }
+  /// EGO's failure count n of the random retry (FsmParams::failure_count).
+  int failure_count() const { return consecutive_failures_; }
   /// The local target from p (on the line, or EGO's search of its global reference).
   Vec2 local_target(const Vec2& p);
   const PlannerBelief* belief() const { return belief_.get(); }
@@ -169,6 +181,7 @@ class LocalPlanner : public Planner {
   bool planned_ = false;  // make_plan() ran in the current call
   RandomStream rng_{0, "", 0, "planner"};
   int consecutive_failures_ = 0;  // make_plan() failures since the last success (EGO's count)
+  bool solve_failed_ = false;     // the last make_plan_once() failed in the rebound solves
   bool gen_failed_last_ = false;  // the previous GEN_NEW_TRAJ call failed
 };
 

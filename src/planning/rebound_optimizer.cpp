@@ -41,6 +41,13 @@ void ReboundParams::describe(ParamTable& t) {
         "relative excess over v_max/a_max that triggers time reallocation (EGO: 0.05)", 0, 10);
   t.add("collision_sample_step", collision_sample_step,
         "spacing of the back-end's collision check [m]", 1e-3, 1);
+  t.add("post_check", post_check,
+        "the collision check of a solved spline: its examined part every collision_sample_step, or "
+        "EGO's [0, 2/3 T) a cell apart, failing at once on a hit in the first interval (EGO: released)",
+        {"examined", "released"});
+  t.add("solver_error", solver_error,
+        "a rebound solve ending in a solver error: go on from the best point, or fail the plan "
+        "(EGO: fail_plan)", {"keep_best", "fail_plan"});
   t.add("rebound_trigger", rebound_trigger,
         "when the iterate is tested for new obstacles: as released (gated, one-cell tolerance, "
         "failures) or at every evaluation (EGO: released)", {"released", "every_evaluation"});
@@ -58,6 +65,8 @@ const char* to_string(ReboundStatus s) {
     case ReboundStatus::CollisionAfterRefine: return "collision after refinement";
     case ReboundStatus::TooManyRebounds: return "too many rebounds";
     case ReboundStatus::OpenCollisionRun: return "collision run reaches the end";
+    case ReboundStatus::CollisionAtStart: return "collision in the first knot interval";
+    case ReboundStatus::SolverError: return "solver error";
   }
   return "?";
 }
@@ -75,7 +84,16 @@ void pin_start_state(ControlPoints& q, double ts, const Vec2& p, const Vec2& v, 
 ReboundOptimizer::ReboundOptimizer(ReboundParams params, AnchorPairParams anchor_params)
     : params_(params), anchors_(anchor_params) {}
 
-bool ReboundOptimizer::spline_collides(const UniformBspline& s, const OccupancyGrid& grid) const {
+double ReboundOptimizer::first_hit(const UniformBspline& s, const OccupancyGrid& grid) const {
+  if (params_.post_check == "released") {
+    // EGO's step: the duration over the chord's length in cells.
+    const double T = s.end_time() - s.start_time();
+    const double chord = (s.position(s.end_time()) - s.position(s.start_time())).norm();
+    const double dt = T / std::max(1.0, chord / grid.resolution());
+    for (double t = 0.0; t < T * 2.0 / 3.0; t += dt)
+      if (is_blocked(grid, s.position(s.start_time() + t))) return t;
+    return T > 0.0 ? -1.0 : (is_blocked(grid, s.position(s.start_time())) ? 0.0 : -1.0);
+  }
   const int n = s.num_control_points();
   // The examined part ends where the last examined control point's influence ends.
   const int last = anchors_.last_checked(n);
@@ -83,10 +101,21 @@ bool ReboundOptimizer::spline_collides(const UniformBspline& s, const OccupancyG
   const double v = std::max(s.max_velocity_hull(), 1e-3);
   const double dt = params_.collision_sample_step / v;
   const int steps = static_cast<int>(std::ceil((t_end - s.start_time()) / dt));
-  for (int k = 0; k <= steps; ++k)
-    if (is_blocked(grid, s.position(std::min(t_end, s.start_time() + k * dt)))) return true;
-  return false;
+  for (int k = 0; k <= steps; ++k) {
+    const double t = std::min(t_end, s.start_time() + k * dt);
+    if (is_blocked(grid, s.position(t))) return t - s.start_time();
+  }
+  return -1.0;
 }
+
+namespace {
+
+bool is_solver_error(LbfgsStatus s) {
+  return s == LbfgsStatus::LineSearchFailed || s == LbfgsStatus::NotDescent ||
+         s == LbfgsStatus::NonFinite || s == LbfgsStatus::InvalidSettings;
+}
+
+}  // namespace
 
 namespace {
 
@@ -113,6 +142,15 @@ std::vector<char> newly_colliding(const ControlPoints& q, const OccupancyGrid& g
 }
 
 }  // namespace
+
+bool ReboundOptimizer::repair_pairs(const ControlPoints& q, const OccupancyGrid& grid, int last,
+                                    bool released_trigger, AnchorPairs& pairs) {
+  // Released EGO segments the colliding result anew, as its first build.
+  if (anchors_.params().new_pairs == "released") return anchors_.build(q, grid, pairs);
+  bool any = false;
+  const std::vector<char> mask = newly_colliding(q, grid, pairs, last, released_trigger, any);
+  return !any || anchors_.build(q, grid, pairs, nullptr, &mask);
+}
 
 void ReboundOptimizer::recall_pairs(const ControlPoints& q, const OccupancyGrid& grid, int last,
                                     AnchorPairs& pairs) const {
@@ -183,7 +221,16 @@ ReboundResult ReboundOptimizer::optimize(UniformBspline& spline, const ReboundPr
       res.status = open_run ? ReboundStatus::OpenCollisionRun : ReboundStatus::TooManyRebounds;
       return res;
     }
-    if (!spline_collides(UniformBspline(q, ts, t0), grid)) break;
+    if (params_.solver_error == "fail_plan" && is_solver_error(r.status)) {
+      res.status = ReboundStatus::SolverError;
+      return res;
+    }
+    const double hit = first_hit(UniformBspline(q, ts, t0), grid);
+    if (hit < 0.0) break;
+    if (params_.post_check == "released" && hit <= ts) {
+      res.status = ReboundStatus::CollisionAtStart;
+      return res;
+    }
     if (res.doublings >= params_.max_collision_doublings) {
       res.status = ReboundStatus::CollisionAfterRebound;
       spline = UniformBspline(q, ts, t0);
@@ -191,9 +238,7 @@ ReboundResult ReboundOptimizer::optimize(UniformBspline& spline, const ReboundPr
     }
     ++res.doublings;
     op.lambda_collision *= 2.0;
-    bool any = false;
-    const std::vector<char> mask = newly_colliding(q, grid, pairs, last, released, any);
-    if (any && !anchors_.build(q, grid, pairs, nullptr, &mask)) {
+    if (!repair_pairs(q, grid, last, released, pairs)) {
       res.status = ReboundStatus::GuideFailed;
       return res;
     }

@@ -39,6 +39,16 @@ struct ReboundParams {
   std::string reallocation_stretch = "lengthen_interior";
   double realloc_tolerance = 0.05;    // relative excess over v_max/a_max that triggers reallocation
   double collision_sample_step = 0.05;  // m between samples of the back-end's collision check
+  // The check of a solved spline, after the rebound solves and after
+  // refinement: "examined" samples the examined part (to the last examined
+  // control point's reach) every collision_sample_step; "released" samples
+  // EGO's [0, 2/3 T) about one map cell apart along the chord, and a hit
+  // within the first knot interval fails the plan at once.
+  std::string post_check = "examined";
+  // A rebound solve that ends in a solver error (failed line search, no
+  // descent direction, non-finite cost): "keep_best" goes on from the best
+  // point seen; "fail_plan" fails the plan, as EGO skips the planning.
+  std::string solver_error = "keep_best";
   // When the iterate is tested for new obstacles: "released" as EGO (after
   // more than 3 evaluations of a run and once Js per free point is below 0.1;
   // a point within one cell of a known plane is not new; a colliding run
@@ -66,7 +76,9 @@ enum class ReboundStatus {
   CollisionAfterRebound,  // still colliding after every lambda_collision doubling
   CollisionAfterRefine,   // the refined spline collides (EGO fails the plan)
   TooManyRebounds,        // the rebound cap was reached (released trigger)
-  OpenCollisionRun        // a colliding run reaches the polygon's end (released trigger)
+  OpenCollisionRun,       // a colliding run reaches the polygon's end (released trigger)
+  CollisionAtStart,       // the solved spline collides within its first knot interval (released check)
+  SolverError             // a rebound solve ended in a solver error (solver_error = fail_plan)
 };
 const char* to_string(ReboundStatus s);
 
@@ -97,12 +109,21 @@ class ReboundOptimizer {
   /// Optimises `spline` in place (its first and last three control points fixed).
   ReboundResult optimize(UniformBspline& spline, const ReboundProblem& problem);
 
-  /// True when the spline's samples over its examined part hit the grid.
-  bool spline_collides(const UniformBspline& s, const OccupancyGrid& grid) const;
+  /// True when the spline's samples over its checked part (post_check) hit the grid.
+  bool spline_collides(const UniformBspline& s, const OccupancyGrid& grid) const {
+    return first_hit(s, grid) >= 0.0;
+  }
+  /// The time from the spline's start of the first blocked sample of the
+  /// post_check, or -1 when every sample is free.
+  double first_hit(const UniformBspline& s, const OccupancyGrid& grid) const;
 
   const ReboundParams& params() const { return params_; }
 
  private:
+  /// Adds pairs for a colliding solve's result before the next solve (false:
+  /// no guide path and the plan fails).
+  bool repair_pairs(const ControlPoints& q, const OccupancyGrid& grid, int last,
+                    bool released_trigger, AnchorPairs& pairs);
   /// Adds the remembered pairs that still hold to the free control points near them.
   void recall_pairs(const ControlPoints& q, const OccupancyGrid& grid, int last,
                     AnchorPairs& pairs) const;

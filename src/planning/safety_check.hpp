@@ -15,6 +15,7 @@ struct SafetyCheckParams {
   double rate_hz = 20.0;                 // checks per simulated second
   double horizon_fraction = 2.0 / 3.0;   // fraction of the trajectory's duration checked (from its start)
   double sample_step_m = 0.05;           // spatial sampling step (half a map cell at 0.1 m)
+  double sample_step_s = 0.0;            // s between samples instead, when > 0 (EGO: 0.01)
   double emergency_time = 1.0;           // s: a collision closer than this stops the robot when replanning fails
   bool check_remainder = true;           // past horizon_fraction, check to the trajectory's end (EGO: yes)
   bool outside_map_blocked = true;       // a sample outside the planner's map is a collision (EGO: yes)
@@ -31,7 +32,8 @@ struct SafetyVerdict {
 
 /// Samples `traj` from time `now` to start + horizon_fraction x duration (to
 /// its end when `now` is past that and check_remainder is set) with about
-/// sample_step_m between samples (from its speed bound `v_bound`).
+/// sample_step_m between samples (from its speed bound `v_bound`), or every
+/// sample_step_s when that is set.
 SafetyVerdict check_trajectory(const Trajectory& traj, double now, double v_bound,
                                const OccupancyGrid& grid, const SafetyCheckParams& params);
 

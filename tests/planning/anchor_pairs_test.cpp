@@ -140,3 +140,36 @@ TEST_CASE("EGO's edge segmentation finds an obstacle between control points and 
   CHECK(by_points[runs[0].in].empty());
   CHECK(by_points[runs[0].out].empty());
 }
+
+TEST_CASE("a rebound pairs the new points only, or as released the whole run they are in",
+          "[planning][anchors]") {
+  const OccupancyGrid g = test::disc_grid(Vec2(5.0, 0.3), 1.0);
+  const UniformBspline s = test::straight_spline(12.0);
+  const ControlPoints& q = s.control_points();
+  const auto runs = find_collision_segments(q, g, kBsplineDegree, static_cast<int>(q.cols()) - 4);
+  REQUIRE(runs.size() == 1);
+  const CollisionSegment run = runs[0];
+  REQUIRE(run.out - run.in >= 4);  // at least three blocked points
+  // Only the run's middle point is new (the others are accounted for).
+  std::vector<char> only_new(q.cols(), 0);
+  const int mid = (run.in + run.out) / 2;
+  only_new[mid] = 1;
+  AnchorPairParams ap;
+  ap.check_fraction = 1.0;
+  ap.new_pairs = "new_points";
+  AnchorPairs ours, released;
+  REQUIRE(AnchorPairBuilder(ap).build(q, g, ours, nullptr, &only_new));
+  ap.new_pairs = "released";
+  REQUIRE(AnchorPairBuilder(ap).build(q, g, released, nullptr, &only_new));
+  for (int j = 0; j < q.cols(); ++j) {
+    INFO("control point " << j << ", run " << run.in << ".." << run.out);
+    CHECK(ours[j].size() == (j == mid ? 1u : 0u));
+    CHECK(released[j].size() == (j >= run.in && j <= run.out ? 1u : 0u));
+  }
+  // A run without a new point gets nothing either way.
+  std::vector<char> none(q.cols(), 0);
+  AnchorPairs empty;
+  int added = -1;
+  REQUIRE(AnchorPairBuilder(ap).build(q, g, empty, &added, &none));
+  CHECK(added == 0);
+}

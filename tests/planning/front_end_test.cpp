@@ -80,3 +80,31 @@ TEST_CASE("EGO's replan path: the remainder, a quintic to the target, samples ev
   };
   CHECK(max_acc(*quintic) < max_acc(*straight));
 }
+
+TEST_CASE("the random retry passes its point: two quintics, or EGO's minimum-snap polynomial",
+          "[planning][front_end]") {
+  FrontEndRequest req;
+  req.start = {Vec2(0.0, 0.0), Vec2(1.0, 0.0), Vec2::Zero()};
+  req.target = Vec2(6.0, 0.0);
+  req.target_vel = Vec2(2.0, 0.0);
+  req.via = Vec2(3.0, 1.5);
+  FrontEndParams quintics;
+  quintics.random_retry_path = "two_quintics";
+  FrontEndParams min_snap = quintics;
+  min_snap.random_retry_path = "min_snap";
+  const auto a = EgoFrontEnd(quintics).initial_trajectory(req);
+  const auto b = EgoFrontEnd(min_snap).initial_trajectory(req);
+  REQUIRE(a);
+  REQUIRE(b);
+  const auto closest = [&](const UniformBspline& s) {
+    double d = 1e9;
+    for (double t = s.start_time(); t <= s.end_time(); t += 0.005)
+      d = std::min(d, (s.position(t) - *req.via).norm());
+    return d;
+  };
+  CHECK(closest(*a) < 0.1);
+  CHECK(closest(*b) < 0.1);
+  // EGO times the retry by the straight distance, not the detour's length.
+  CHECK(b->end_time() - b->start_time() == Approx(fresh_plan_duration(6.0, 2.0, 3.0, min_snap)).epsilon(0.01));
+  CHECK(b->end_time() - b->start_time() < a->end_time() - a->start_time());
+}

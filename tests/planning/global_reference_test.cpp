@@ -58,3 +58,25 @@ TEST_CASE("a long global reference is the minimum-snap profile through its waypo
   CHECK(vel.x() == Approx(0.0).margin(1e-12));
   CHECK(vel.y() == Approx(g.speed(0.5 * t)).epsilon(0.02));
 }
+
+TEST_CASE("the random retry's via derivatives minimise the two pieces' snap", "[planning][global]") {
+  // One axis: from rest at 0 through 3 at the joint to 5 at 1 m/s, 1 s and 1.5 s.
+  const double T1 = 1.0, T2 = 1.5, s0 = 0.0, v0 = 0.0, a0 = 0.0, s1 = 3.0, s2 = 5.0, v2 = 1.0;
+  double v1 = 0.0, a1 = 0.0;
+  min_snap_via(T1, T2, s0, v0, a0, s1, s2, v2, 0.0, v1, a1);
+  const auto cost = [&](double v, double a) {
+    return quintic_snap_cost(T1, s0, v0, a0, s1, v, a) + quintic_snap_cost(T2, s1, v, a, s2, v2, 0.0);
+  };
+  const double best = cost(v1, a1);
+  for (double d : {-0.01, 0.01}) {
+    CHECK(cost(v1 + d, a1) > best);
+    CHECK(cost(v1, a1 + d) > best);
+  }
+  // A 6 m global reference at 2 m/s is two pieces of 3 s through the middle:
+  // the same problem, at rest at both ends, symmetric (no acceleration there).
+  const GlobalReference g(Vec2(0, 0), Vec2(6, 0), 2.0);
+  REQUIRE(g.waypoint_speeds().size() == 3);
+  min_snap_via(3.0, 3.0, 0.0, 0.0, 0.0, 3.0, 6.0, 0.0, 0.0, v1, a1);
+  CHECK(v1 == Approx(g.waypoint_speeds()[1]));
+  CHECK(a1 == Approx(0.0).margin(1e-9));
+}

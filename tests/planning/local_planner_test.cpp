@@ -46,23 +46,28 @@ std::unique_ptr<LocalPlanner> ego_after_first_plan(const LocalPlannerParams& lp,
   return p;
 }
 
-/// The ego FSM's state after a plan in free space, a ring of wall 3 m away
-/// (found by the safety check 1.5 s or more before the robot would reach it)
-/// and `calls` more calls at 100 Hz.
-FsmState state_after_ring(const std::string& failed_replan, int calls) {
-  LocalPlannerParams lp;
-  lp.fsm.failed_replan = failed_replan;
+/// An ego planner with `lp` after a plan in free space, a ring of wall 3 m
+/// away (found by the safety check 1.5 s or more before the robot would reach
+/// it) and `calls` more calls at 100 Hz.
+std::unique_ptr<LocalPlanner> ego_after_ring(const LocalPlannerParams& lp, int calls) {
   PlannerInput in;
   PlanResult first;
   const Scan free_space = ring_scan(0.0, 0.0);
-  const std::unique_ptr<LocalPlanner> p = ego_after_first_plan(lp, in, free_space, first);
+  std::unique_ptr<LocalPlanner> p = ego_after_first_plan(lp, in, free_space, first);
   const Scan walled = ring_scan(0.05, 3.0);
   in.scan = &walled;
   for (int k = 0; k <= calls; ++k) {
     in.t = 0.05 + 0.01 * k;
     p->plan(in);
   }
-  return p->state();
+  return p;
+}
+
+/// The ego FSM's state there.
+FsmState state_after_ring(const std::string& failed_replan, int calls) {
+  LocalPlannerParams lp;
+  lp.fsm.failed_replan = failed_replan;
+  return ego_after_ring(lp, calls)->state();
 }
 
 }  // namespace
@@ -137,4 +142,20 @@ TEST_CASE("EGO's local target is the first point of its global reference a horiz
       CHECK(target.x() <= 7.5 + 0.375);
     }
   }
+}
+
+TEST_CASE("EGO's failure count: a failed rebound solve sets it to -1 as released", "[planning][fsm]") {
+  // The retry's growth: about half the range after one failure, 89.9 times
+  // it at n = -1, where the released planner manager leaves it.
+  CHECK(random_retry_growth(1) == Approx(0.989 - 0.978 / 1.989));
+  CHECK(random_retry_growth(-1) == Approx(0.989 + 0.978 / 0.011));
+  // Inside a closed ring every plan's rebound solves fail.
+  const auto count_after_ring = [](const std::string& rule) {
+    LocalPlannerParams lp;
+    lp.fsm.failed_replan = "restart";
+    lp.fsm.failure_count = rule;
+    return ego_after_ring(lp, 4)->failure_count();
+  };
+  CHECK(count_after_ring("released") == -1);
+  CHECK(count_after_ring("every_failure") >= 4);
 }

@@ -79,3 +79,61 @@ TEST_CASE("with a pinned start the refinement keeps the start exactly", "[planni
   CHECK((p1.p - p0.p).norm() < 1e-9);
   CHECK((p1.v - p0.v).norm() < 1e-9);
 }
+
+TEST_CASE("the released check fails a plan that collides in its first knot interval at once",
+          "[planning][rebound]") {
+  // One blocked cell on the line a fifth of the way into the first interval,
+  // where the three fixed control points hold the spline.
+  UniformBspline s = test::straight_spline(10.0);
+  const Vec2 p = s.position(s.start_time() + 0.2 * s.ts());
+  OccupancyGrid g(400, 200, 0.1, Vec2(-5, -10), 0);
+  const Cell c = g.world_to_cell(p);
+  g(c.x, c.y) = 1;
+  ReboundParams rp;
+  rp.post_check = "examined";
+  ReboundOptimizer examined(rp, AnchorPairParams{});
+  rp.post_check = "released";
+  ReboundOptimizer released(rp, AnchorPairParams{});
+  CHECK(released.first_hit(s, g) <= s.ts());
+  ReboundProblem prob;
+  prob.grid = &g;
+  UniformBspline a = s, b = s;
+  const ReboundResult ra = examined.optimize(a, prob);
+  const ReboundResult rb = released.optimize(b, prob);
+  CHECK(rb.status == ReboundStatus::CollisionAtStart);
+  CHECK(rb.doublings == 0);
+  // The examined check repairs with lambda_c doubled before it gives up.
+  CHECK(ra.status == ReboundStatus::CollisionAfterRebound);
+  CHECK(ra.doublings == rp.max_collision_doublings);
+}
+
+TEST_CASE("the released check samples [0, 2/3 T) only", "[planning][rebound]") {
+  const UniformBspline s = test::straight_spline(10.0);
+  const double T = s.end_time() - s.start_time();
+  ReboundParams rp;
+  rp.post_check = "released";
+  const ReboundOptimizer released(rp, AnchorPairParams{});
+  const OccupancyGrid late = test::disc_grid(s.position(s.start_time() + 0.8 * T), 0.2);
+  CHECK(released.first_hit(s, late) < 0.0);
+  const OccupancyGrid early = test::disc_grid(s.position(s.start_time() + 0.5 * T), 0.2);
+  const double hit = released.first_hit(s, early);
+  CHECK(hit > 0.4 * T);
+  CHECK(hit < 0.5 * T);
+}
+
+TEST_CASE("a rebound solve that ends in a solver error fails the plan as released",
+          "[planning][rebound]") {
+  // A curvature constant no step can meet: the first line search fails.
+  const OccupancyGrid g = test::disc_grid(Vec2(5.0, 0.3), 1.0);
+  ReboundParams rp;
+  rp.optimizer.lbfgs_wolfe = 1e-6;
+  rp.optimizer.lbfgs_max_linesearch = 1;
+  ReboundProblem prob;
+  prob.grid = &g;
+  rp.solver_error = "fail_plan";
+  UniformBspline a = test::straight_spline(10.0);
+  CHECK(ReboundOptimizer(rp, AnchorPairParams{}).optimize(a, prob).status == ReboundStatus::SolverError);
+  rp.solver_error = "keep_best";
+  UniformBspline b = test::straight_spline(10.0);
+  CHECK(ReboundOptimizer(rp, AnchorPairParams{}).optimize(b, prob).status != ReboundStatus::SolverError);
+}

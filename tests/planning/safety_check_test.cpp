@@ -49,3 +49,23 @@ TEST_CASE("the released safety check covers the last third once past it and the 
   REQUIRE(out.collision);
   CHECK(out.point.x() == Approx(4.0).margin(0.06));
 }
+
+TEST_CASE("the safety check samples every 0.01 s as released, or every 0.05 m / v_max",
+          "[planning][safety]") {
+  const UniformBspline s = test::straight_spline(9.0);
+  const double t0 = s.start_time(), T = s.end_time() - t0;
+  const OccupancyGrid g = test::disc_grid(s.position(t0 + 0.4 * T), 0.3);
+  const double now = t0 + 0.013;
+  SafetyCheckParams by_space;
+  SafetyCheckParams by_time = by_space;
+  by_time.sample_step_s = 0.01;
+  const SafetyVerdict a = check_trajectory(s, now, 2.0, g, by_space);
+  const SafetyVerdict b = check_trajectory(s, now, 2.0, g, by_time);
+  REQUIRE(a.collision);
+  REQUIRE(b.collision);
+  const auto steps = [&](double t, double dt) { return (t - now) / dt; };
+  CHECK(steps(a.time, 0.025) == Approx(std::round(steps(a.time, 0.025))).margin(1e-9));
+  CHECK(steps(b.time, 0.01) == Approx(std::round(steps(b.time, 0.01))).margin(1e-9));
+  // Both find the obstacle's edge within a coarse step.
+  CHECK(std::abs(a.time - b.time) < 0.025);
+}
