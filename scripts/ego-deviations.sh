@@ -39,7 +39,14 @@ variants=(
   "pin|Q0..Q2 pinned to the exact start state|pin_start=true|"
   "short|2 sqrt(d/a) for a short fresh plan|short_plan_duration=trapezoid|"
   "straight|a straight replan path to the target|replan_path=straight|"
-  "former|all of the above: this project's former choices|replan_attempts=1 failed_replan=restart fresh_start_acceleration=measured safety_check_remainder=false safety_outside_map_blocked=false safety_in_every_state=false rebound_trigger=every_evaluation segmentation=control_points guide_failure=fail_plan max_collision_doublings=3 reallocation_stretch=uniform max_reallocations=3 target_velocity=v_max pair_memory=true local_target=line emergency_stop=brake replan_in=same_call pin_start=true short_plan_duration=trapezoid replan_path=straight|"
+  "linesearch|20 line-search trials instead of liblbfgs' 40|lbfgs_max_linesearch=20|"
+  "post_check|the examined part checked, repaired even on a hit in the first knot interval|post_check=examined|"
+  "solver_error|a solver error ignored (the best point kept)|solver_error=keep_best|"
+  "new_pairs|rebound and repair pairs for the new points only, at the first crossing|new_pairs=new_points|"
+  "two_quintics|the random retry as two quintics timed by the detour|random_retry_path=two_quintics|"
+  "safety_step|the safety check's samples 0.05 m / v_max apart|safety_sample_step_s=0|"
+  "failure_count|every failure counted for the random retry|failure_count=every_failure|"
+  "former|all of the above: this project's former choices|replan_attempts=1 failed_replan=restart fresh_start_acceleration=measured safety_check_remainder=false safety_outside_map_blocked=false safety_in_every_state=false rebound_trigger=every_evaluation segmentation=control_points guide_failure=fail_plan max_collision_doublings=3 reallocation_stretch=uniform max_reallocations=3 target_velocity=v_max pair_memory=true local_target=line emergency_stop=brake replan_in=same_call pin_start=true short_plan_duration=trapezoid replan_path=straight lbfgs_max_linesearch=20 post_check=examined solver_error=keep_best new_pairs=new_points random_retry_path=two_quintics safety_sample_step_s=0 failure_count=every_failure|"
   "hull|EGO's per-axis hull test for reallocation (released)|reallocation_check=hull_per_axis|"
   "inflation|inflation without the robot radius (released: point robot, 0.099 m)|inflate_by_robot_radius=false|"
   "box|map box of +-5.5 m cleared per cloud (released)|map_ego_box_half_m=5.5|"
@@ -87,6 +94,6 @@ PY
 )
   shown=${keys:-$sets}
   [[ -n "$keys" && -n "$sets" ]] && shown="$keys $sets"
-  [[ "$name" == former ]] && shown="(the 20 keys above)"
+  [[ "$name" == former ]] && shown="(the 27 keys above)"
   echo "| $what | ${shown:--} | $counts |"
 done

@@ -71,7 +71,10 @@ std::vector<std::string> label_noise_sets(double p) {
 /// failed by a missing guide path, four repair solves, three uniform
 /// reallocations, v_max at the target and the pair memory; the target on
 /// the line, a braking stop, the replan in the same call, a pinned start,
-/// the trapezoidal time of a short plan and a straight replan path.
+/// the trapezoidal time of a short plan and a straight replan path; 20
+/// line-search trials, the check of the examined part with repairs, solver
+/// errors ignored, pairs for the new points only, two quintics for the random
+/// retry, the safety check's samples by distance and every failure counted.
 std::vector<std::string> ego_reimplementation_sets() {
   std::vector<std::string> sets;
   for (const char* s :
@@ -81,7 +84,9 @@ std::vector<std::string> ego_reimplementation_sets() {
         "segmentation=control_points", "guide_failure=fail_plan", "max_collision_doublings=3",
         "max_reallocations=3", "reallocation_stretch=uniform", "target_velocity=v_max", "pair_memory=true",
         "local_target=line", "emergency_stop=brake", "replan_in=same_call", "pin_start=true",
-        "short_plan_duration=trapezoid", "replan_path=straight"})
+        "short_plan_duration=trapezoid", "replan_path=straight", "lbfgs_max_linesearch=20",
+        "post_check=examined", "solver_error=keep_best", "new_pairs=new_points",
+        "random_retry_path=two_quintics", "safety_sample_step_s=0", "failure_count=every_failure"})
     sets.push_back(std::string("planner.ego.") + s);
   return sets;
 }

@@ -36,7 +36,7 @@ struct AnchorPairParams {
   // point of a run that holds a new point, its free ends included, meeting
   // the guide path middle-first, and the repair builds anew as the first
   // build does (segmentation), on top of the pairs already there.
-  std::string new_pairs = "new_points";
+  std::string new_pairs = "released";
   void describe(ParamTable& t);
 };
 

@@ -44,7 +44,7 @@ struct FrontEndParams {
   // at the mean velocity, over the time of the path through the point; or
   // "min_snap", EGO's one minimum-snap polynomial, half of the straight
   // plan's time on each side (the point's velocity and acceleration free).
-  std::string random_retry_path = "two_quintics";
+  std::string random_retry_path = "min_snap";
   double planning_horizon = 7.5;  // for that limit (set from the FSM's, not a --set key)
   void describe(ParamTable& t);
 };

@@ -52,7 +52,7 @@ struct FsmParams {
   // other failures add one, so that a retry after a failed solve has
   // 0.989 - 0.978 / (-1 + 0.989) = 89.9 times the scale (its point up to
   // 36 |start - target| aside).
-  std::string failure_count = "every_failure";
+  std::string failure_count = "released";
   // Attempts of a replan from the current trajectory before it counts as
   // failed (EGO's planFromCurrentTraj: 3; 1 = the remainder only).
   int replan_attempts = 3;

@@ -44,11 +44,11 @@ struct ReboundParams {
   // control point's reach) every collision_sample_step; "released" samples
   // EGO's [0, 2/3 T) about one map cell apart along the chord, and a hit
   // within the first knot interval fails the plan at once.
-  std::string post_check = "examined";
+  std::string post_check = "released";
   // A rebound solve that ends in a solver error (failed line search, no
   // descent direction, non-finite cost): "keep_best" goes on from the best
   // point seen; "fail_plan" fails the plan, as EGO skips the planning.
-  std::string solver_error = "keep_best";
+  std::string solver_error = "fail_plan";
   // When the iterate is tested for new obstacles: "released" as EGO (after
   // more than 3 evaluations of a run and once Js per free point is below 0.1;
   // a point within one cell of a known plane is not new; a colliding run

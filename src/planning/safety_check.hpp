@@ -15,7 +15,7 @@ struct SafetyCheckParams {
   double rate_hz = 20.0;                 // checks per simulated second
   double horizon_fraction = 2.0 / 3.0;   // fraction of the trajectory's duration checked (from its start)
   double sample_step_m = 0.05;           // spatial sampling step (half a map cell at 0.1 m)
-  double sample_step_s = 0.0;            // s between samples instead, when > 0 (EGO: 0.01)
+  double sample_step_s = 0.01;           // s between samples instead, when > 0 (EGO: 0.01; 0: by distance)
   double emergency_time = 1.0;           // s: a collision closer than this stops the robot when replanning fails
   bool check_remainder = true;           // past horizon_fraction, check to the trajectory's end (EGO: yes)
   bool outside_map_blocked = true;       // a sample outside the planner's map is a collision (EGO: yes)

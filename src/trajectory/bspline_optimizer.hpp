@@ -39,7 +39,7 @@ struct BsplineOptimizerParams {
   // (EGO's odometry frame starts at the take-off point) rather than from
   // wherever a map file puts its origin; "absolute": |g| <= eps.
   std::string lbfgs_tolerance = "ego";
-  int lbfgs_max_linesearch = 20;
+  int lbfgs_max_linesearch = 40;          // liblbfgs' default (EGO)
   double lbfgs_ftol = 1e-4;
   double lbfgs_wolfe = 0.9;
   int max_restarts = 20;                  // EGO's rebound cap
