@@ -90,9 +90,12 @@ double ReboundOptimizer::first_hit(const UniformBspline& s, const OccupancyGrid&
     const double T = s.end_time() - s.start_time();
     const double chord = (s.position(s.end_time()) - s.position(s.start_time())).norm();
     const double dt = T / std::max(1.0, chord / grid.resolution());
-    for (double t = 0.0; t < T * 2.0 / 3.0; t += dt)
+    double t = 0.0;
+    do {
       if (is_blocked(grid, s.position(s.start_time() + t))) return t;
-    return T > 0.0 ? -1.0 : (is_blocked(grid, s.position(s.start_time())) ? 0.0 : -1.0);
+      t += dt;
+    } while (t < T * 2.0 / 3.0);
+    return -1.0;
   }
   const int n = s.num_control_points();
   // The examined part ends where the last examined control point's influence ends.
@@ -114,10 +117,6 @@ bool is_solver_error(LbfgsStatus s) {
   return s == LbfgsStatus::LineSearchFailed || s == LbfgsStatus::NotDescent ||
          s == LbfgsStatus::NonFinite || s == LbfgsStatus::InvalidSettings;
 }
-
-}  // namespace
-
-namespace {
 
 /// Control points that lie in an obstacle none of their pairs accounts for
 /// (behind no pair's plane): EGO's "new obstacle" test of the rebound.
