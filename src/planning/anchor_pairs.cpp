@@ -201,7 +201,7 @@ bool intersect_middle_first(const std::vector<Vec2>& path, const Vec2& qj, const
 bool AnchorPairBuilder::pairs_for_segment(const ControlPoints& q, const OccupancyGrid& grid,
                                           const CollisionSegment& seg, AnchorPairs& pairs,
                                           int& added, const std::vector<char>* only_new,
-                                          bool edges) {
+                                          bool released) {
   const Cell start = grid.world_to_cell(q.col(seg.in));
   const Cell goal = grid.world_to_cell(q.col(seg.out));
   if (!grid.in_bounds(start) || !grid.in_bounds(goal)) return false;
@@ -225,13 +225,13 @@ bool AnchorPairBuilder::pairs_for_segment(const ControlPoints& q, const Occupanc
     const Vec2 tangent = q.col(j + 1) - q.col(j - 1);
     Vec2 hit;
     if (!wanted(j) || tangent.norm() < 1e-9) continue;
-    if (edges ? intersect_middle_first(path, q.col(j), tangent, hit)
+    if (released ? intersect_middle_first(path, q.col(j), tangent, hit)
               : intersect_normal_plane(path, q.col(j), tangent, hit))
       add(j, hit);
   }
   // EGO's corner case: a run of one edge has no point inside; both its ends
   // take the crossing of the plane through the edge's middle.
-  if (edges && seg.out - seg.in == 1) {
+  if (released && seg.out - seg.in == 1) {
     const Vec2 mid = 0.5 * (q.col(seg.in) + q.col(seg.out));
     const Vec2 tangent = q.col(seg.out) - q.col(seg.in);
     Vec2 hit;
@@ -239,10 +239,10 @@ bool AnchorPairBuilder::pairs_for_segment(const ControlPoints& q, const Occupanc
       for (int j : {seg.in, seg.out})
         if (wanted(j)) add(j, hit);
   }
-  // An edge run's ends are paired too (EGO), by copies like the points
+  // A released run's ends are paired too (EGO), by copies like the points
   // without an intersection of their own: the nearest neighbour's pair.
-  const int lo = edges ? seg.in : seg.in + 1;
-  const int hi = edges ? seg.out : seg.out - 1;
+  const int lo = released ? seg.in : seg.in + 1;
+  const int hi = released ? seg.out : seg.out - 1;
   for (int j = lo; j <= hi; ++j) {
     if (got[j - seg.in] || !wanted(j)) continue;
     for (int d = 1; d <= hi - lo; ++d) {

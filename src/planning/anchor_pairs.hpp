@@ -89,11 +89,12 @@ class AnchorPairBuilder {
   const AnchorPairParams& params() const { return params_; }
 
  private:
-  /// `edges`: a run of find_edge_segments (its ends get pairs too, the
-  /// guide path is met middle-first).
+  /// `released`: EGO's pairing of a run (an edge run of the first build, or
+  /// a whole run of the released rebound): its ends get pairs too, the guide
+  /// path is met middle-first, a run of one edge takes EGO's corner case.
   bool pairs_for_segment(const ControlPoints& q, const OccupancyGrid& grid,
                          const CollisionSegment& seg, AnchorPairs& pairs, int& added,
-                         const std::vector<char>* only_new, bool edges);
+                         const std::vector<char>* only_new, bool released);
 
   AnchorPairParams params_;
   AStarSearch search_;
