@@ -36,6 +36,10 @@ void BsplineOptimizerParams::describe(ParamTable& t) {
         "measured from the trial's start, EGO's take-off origin); 'absolute': |g| <= eps",
         {"ego", "absolute"});
   t.add("lbfgs_max_linesearch", lbfgs_max_linesearch, "line-search trials per iteration", 1, 1000);
+  t.add("lbfgs_line_search", lbfgs_line_search,
+        "the strong Wolfe line search: 'nocedal_wright' (LBFGS++), 'more_thuente' (Moré-Thuente as released "
+        "EGO's liblbfgs runs it) or 'more_thuente_paper' (with the paper's bound in its third case)",
+        {"nocedal_wright", "more_thuente", "more_thuente_paper"});
   t.add("lbfgs_ftol", lbfgs_ftol, "sufficient-decrease constant of the strong Wolfe search", 1e-12, 0.5);
   t.add("lbfgs_wolfe", lbfgs_wolfe, "curvature constant of the strong Wolfe search", 1e-6, 1 - 1e-9);
   t.add("max_restarts", max_restarts, "restarts (rebounds) allowed per solve", 0, 1000);
@@ -56,6 +60,9 @@ LbfgsSettings BsplineOptimizerParams::lbfgs() const {
   s.max_linesearch = lbfgs_max_linesearch;
   s.ftol = lbfgs_ftol;
   s.wolfe = lbfgs_wolfe;
+  s.line_search = lbfgs_line_search == "more_thuente"         ? LbfgsLineSearch::MoreThuenteReleased
+                  : lbfgs_line_search == "more_thuente_paper" ? LbfgsLineSearch::MoreThuentePaper
+                                                              : LbfgsLineSearch::NocedalWright;
   return s;
 }
 

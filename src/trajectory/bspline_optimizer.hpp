@@ -40,6 +40,10 @@ struct BsplineOptimizerParams {
   // wherever a map file puts its origin; "absolute": |g| <= eps.
   std::string lbfgs_tolerance = "ego";
   int lbfgs_max_linesearch = 40;          // liblbfgs' default (EGO)
+  // "nocedal_wright": LBFGS++'s bracketing-and-zoom search; "more_thuente":
+  // released EGO's (its liblbfgs') Moré-Thuente search; "more_thuente_paper":
+  // the same with the paper's third-case bound (LbfgsLineSearch).
+  std::string lbfgs_line_search = "nocedal_wright";
   double lbfgs_ftol = 1e-4;
   double lbfgs_wolfe = 0.9;
   int max_restarts = 20;                  // EGO's rebound cap

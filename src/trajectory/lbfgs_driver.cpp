@@ -4,6 +4,9 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
+
+#include "trajectory/more_thuente_line_search.hpp"
 
 namespace ranav {
 
@@ -43,6 +46,50 @@ class GuardedFunctor {
   bool have_best_ = false;
 };
 
+// more_thuente_search behind LBFGS++'s line-search interface: it moves x,
+// fx and grad to the accepted step and throws, as LBFGS++'s own searches do,
+// when there is none. LiblbfgsBound: MoreThuenteSettings::liblbfgs_case3_bound.
+template <typename Scalar, bool LiblbfgsBound>
+class MoreThuenteForLbfgspp {
+ public:
+  using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+
+  template <typename Foo>
+  static void LineSearch(Foo& f, Scalar& fx, Vector& x, Vector& grad, Scalar& step, const Vector& drt,
+                         const Vector& xp, const LBFGSpp::LBFGSParam<Scalar>& param) {
+    MoreThuenteSettings s;
+    s.ftol = param.ftol;
+    s.gtol = param.wolfe;
+    s.min_step = param.min_step;
+    s.max_step = param.max_step;
+    s.max_trials = param.max_linesearch;
+    s.liblbfgs_case3_bound = LiblbfgsBound;
+    const LineFunction phi = [&](double a) {
+      x.noalias() = xp + a * drt;
+      fx = f(x, grad);
+      return LineSample{fx, grad.dot(drt)};
+    };
+    const MoreThuenteResult r = more_thuente_search(phi, {fx, grad.dot(drt)}, step, s);
+    step = r.step;
+    const std::string what = std::string("More-Thuente line search: ") + to_string(r.end);
+    if (r.end == MoreThuenteEnd::InvalidStep) throw std::invalid_argument(what);
+    if (r.end == MoreThuenteEnd::NotDescent) throw std::logic_error(what);
+    if (r.end != MoreThuenteEnd::Satisfied) throw std::runtime_error(what);
+  }
+};
+
+template <typename Scalar>
+using MoreThuenteReleased = MoreThuenteForLbfgspp<Scalar, true>;
+template <typename Scalar>
+using MoreThuentePaper = MoreThuenteForLbfgspp<Scalar, false>;
+
+template <template <class> class Search>
+int minimize_with(const LBFGSpp::LBFGSParam<double>& param, GuardedFunctor& f, Eigen::VectorXd& x) {
+  LBFGSpp::LBFGSSolver<double, Search> solver(param);
+  double fx = 0.0;
+  return solver.minimize(f, x, fx);
+}
+
 }  // namespace
 
 const char* to_string(LbfgsStatus s) {
@@ -75,10 +122,18 @@ LbfgsOutcome run_lbfgs(const LbfgsObjective& f, Eigen::VectorXd& x, const LbfgsS
   Eigen::VectorXd best_x = x;
   GuardedFunctor functor(f, out, best_x);
   try {
-    LBFGSpp::LBFGSSolver<double, LBFGSpp::LineSearchNocedalWright> solver(param);
-    double fx = 0.0;
     Eigen::VectorXd work = x;
-    out.iterations = solver.minimize(functor, work, fx);
+    switch (s.line_search) {
+      case LbfgsLineSearch::NocedalWright:
+        out.iterations = minimize_with<LBFGSpp::LineSearchNocedalWright>(param, functor, work);
+        break;
+      case LbfgsLineSearch::MoreThuenteReleased:
+        out.iterations = minimize_with<MoreThuenteReleased>(param, functor, work);
+        break;
+      case LbfgsLineSearch::MoreThuentePaper:
+        out.iterations = minimize_with<MoreThuentePaper>(param, functor, work);
+        break;
+    }
     out.status = (s.max_iterations > 0 && out.iterations >= s.max_iterations)
                      ? LbfgsStatus::MaxIterations
                      : LbfgsStatus::Converged;

@@ -1,5 +1,5 @@
-// A guarded L-BFGS run on LBFGS++ 0.1.0 (shared/notes/libraries.md): strong
-// Wolfe line search, the library's exceptions caught, the best point seen
+// A guarded L-BFGS run on LBFGS++ 0.1.0 (shared/notes/libraries.md): a strong
+// Wolfe line search (Nocedal-Wright or Moré-Thuente), the library's exceptions caught, the best point seen
 // kept, and an early stop requested from inside the objective.
 #pragma once
 #include <Eigen/Core>
@@ -7,6 +7,13 @@
 #include <string>
 
 namespace ranav {
+
+/// The strong Wolfe line search of a run.
+enum class LbfgsLineSearch {
+  NocedalWright,        // LBFGS++'s bracketing and zoom
+  MoreThuenteReleased,  // Moré-Thuente as released EGO's liblbfgs runs it
+  MoreThuentePaper      // Moré-Thuente with the paper's third-case bound
+};
 
 /// Settings of one L-BFGS run (copied into the solver's parameter block,
 /// which lives as long as the run).
@@ -18,6 +25,7 @@ struct LbfgsSettings {
   int max_linesearch = 20;
   double ftol = 1e-4;   // sufficient-decrease constant
   double wolfe = 0.9;   // curvature constant
+  LbfgsLineSearch line_search = LbfgsLineSearch::NocedalWright;
 };
 
 /// How a run ended.

@@ -2,6 +2,7 @@
 
 #include <ctime>
 #include <iostream>
+#include <vector>
 
 #include "trajectory/bspline_optimizer.hpp"
 #include "trajectory/lbfgs_driver.hpp"
@@ -71,6 +72,34 @@ TEST_CASE("rebound solve clears a wall: Jc falls and dist0 is kept from the anch
     CHECK((q.leftCols(3) - q0.leftCols(3)).norm() == 0.0);
     CHECK((q.rightCols(3) - q0.rightCols(3)).norm() == 0.0);
   }
+}
+
+TEST_CASE("each line search reaches the wall solve's optimum by its own steps", "[optimizer][line_search]") {
+  const ControlPoints q0 = straight_line(21);
+  const AnchorPairs anchors = wall_anchors(q0);
+  CostTerms terms;
+  terms.ts = 0.24;
+  terms.collision = &anchors;
+  std::vector<ControlPoints> optima;
+  std::vector<int> evaluations;
+  for (const char* search : {"nocedal_wright", "more_thuente", "more_thuente_paper"}) {
+    ControlPoints q = q0;
+    BsplineOptimizerParams p;
+    p.lbfgs_tolerance = "absolute";
+    p.lbfgs_epsilon = 1e-6;
+    p.lbfgs_max_iterations = 2000;
+    p.lbfgs_line_search = search;
+    const OptimizeResult r = optimize(q, terms, p);
+    INFO(search << ": " << to_string(r.status) << " after " << r.evaluations << " evaluations");
+    CHECK(r.status == LbfgsStatus::Converged);
+    optima.push_back(q);
+    evaluations.push_back(r.evaluations);
+  }
+  // One convex problem, one optimum (to the tolerance's precision)...
+  CHECK((optima[1] - optima[0]).cwiseAbs().maxCoeff() < 1e-4);
+  CHECK((optima[2] - optima[0]).cwiseAbs().maxCoeff() < 1e-4);
+  // ... reached by different trial steps: the setting reaches the solver.
+  CHECK(evaluations[1] != evaluations[0]);
 }
 
 TEST_CASE("a restart hook rebounds: new anchor pairs enter mid-solve", "[optimizer]") {
