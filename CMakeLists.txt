@@ -284,7 +284,10 @@ if(RANAV_BUILD_TESTS)
       if(TARGET ranav_test_pch AND NOT T_NO_PCH)
         target_precompile_headers(test_${name} REUSE_FROM ranav_test_pch)
       endif()
-      catch_discover_tests(test_${name} TEST_PREFIX "${name}: "
+      # --warn NoTests: a registered name that selects no test case fails
+      # instead of passing with "No tests ran" (a name the discovery cannot
+      # quote, such as one with an unmatched bracket, would hide its cases).
+      catch_discover_tests(test_${name} TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoTests
         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} PROPERTIES TIMEOUT 600)
     endif()
   endfunction()

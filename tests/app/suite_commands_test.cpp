@@ -26,7 +26,7 @@ std::map<std::string, std::string> folder_bytes(const fs::path& dir) {
 
 }  // namespace
 
-TEST_CASE("generate: the same scenes byte for byte for any --jobs; an unknown family is exit 2 with a hint",
+TEST_CASE("generate: the same scenes byte for byte for any --jobs, an unknown family is exit 2 with a hint",
           "[suite]") {
   const fs::path one = test::scratch_dir("generate_jobs1"), two = test::scratch_dir("generate_jobs2");
   REQUIRE(test::run_ranav("generate plaza_group --count 3 --seed 4 --jobs 1 --out " + one.string()).code == 0);

@@ -27,7 +27,7 @@ TEST_CASE("a typo is offered the closest keys, before keys that share its words"
   CHECK(nearest_names("b_max", {"v_max", "a_max", "altitude"}) == std::vector<std::string>{"v_max", "a_max"});
 }
 
-TEST_CASE("nothing near, nothing offered; at most eight names", "[params]") {
+TEST_CASE("nothing near, nothing offered, at most eight names", "[params]") {
   CHECK(did_you_mean_hint("zebra", {"range", "fov_deg"}) == "");
   CHECK(did_you_mean_hint("", {"range"}) == "");
   CHECK(did_you_mean_hint(std::string(100, 'a'), {std::string(100, 'a') + "b"}) == "");  // bounded cost

@@ -63,7 +63,7 @@ LmscnetParams variant(const std::string& name) {
 
 }  // namespace
 
-TEST_CASE("LMSCNet predicts class scores at 1:1, 1:2, 1:4 and 1:8; LMSCNet-SS at 1:1 only", "[completion]") {
+TEST_CASE("LMSCNet predicts class scores at 1:1, 1:2, 1:4 and 1:8, LMSCNet-SS at 1:1 only", "[completion]") {
   torch::NoGradGuard no_grad;
   set_torch_threads(1);
   const ssc::GridSpec g = tiny_grid();

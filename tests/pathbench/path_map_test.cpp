@@ -23,7 +23,7 @@ bool same(const PathMap& a, const PathMap& b) {
 }
 }  // namespace
 
-TEST_CASE("the same seed and map index give the same map; another index another map") {
+TEST_CASE("the same seed and map index give the same map, another index another map") {
   PathBenchParams p;
   for (uint64_t i = 0; i < 5; ++i) {
     const PathMap a = generate_path_map(p, 7, i);

@@ -6,7 +6,7 @@
 
 using namespace ranav;
 
-TEST_CASE("mean, median and 95 % interval by linear interpolation; non-finite values left out") {
+TEST_CASE("mean, median and 95 % interval by linear interpolation, non-finite values left out") {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const SampleStats s = sample_stats({5, 1, nan, 4, 2, 3, std::numeric_limits<double>::infinity()});
   CHECK(s.n == 5);

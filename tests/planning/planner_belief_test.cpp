@@ -77,7 +77,7 @@ bool same_cells(const RiskGridMap& a, const RiskGridMap& b) {
 
 }  // namespace
 
-TEST_CASE("a plan on the same scan reuses the last raster bit for bit; a source that moved is computed anew",
+TEST_CASE("a plan on the same scan reuses the last raster bit for bit, a source that moved is computed anew",
           "[planning][world]") {
   PlannerBelief w(PlannerBeliefParams(), true, 0.2);
   const Vec2 a(0, 0), b(10, 0);

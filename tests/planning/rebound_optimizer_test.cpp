@@ -107,7 +107,7 @@ TEST_CASE("the released check fails a plan that collides in its first knot inter
   CHECK(ra.doublings == rp.max_collision_doublings);
 }
 
-TEST_CASE("the released check samples [0, 2/3 T) only", "[planning][rebound]") {
+TEST_CASE("the released check samples the first two thirds of the spline only", "[planning][rebound]") {
   const UniformBspline s = test::straight_spline(10.0);
   const double T = s.end_time() - s.start_time();
   ReboundParams rp;

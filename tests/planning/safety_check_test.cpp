@@ -57,6 +57,7 @@ TEST_CASE("the safety check samples every 0.01 s as released, or every 0.05 m / 
   const OccupancyGrid g = test::disc_grid(s.position(t0 + 0.4 * T), 0.3);
   const double now = t0 + 0.013;
   SafetyCheckParams by_space;
+  by_space.sample_step_s = 0.0;
   SafetyCheckParams by_time = by_space;
   by_time.sample_step_s = 0.01;
   const SafetyVerdict a = check_trajectory(s, now, 2.0, g, by_space);

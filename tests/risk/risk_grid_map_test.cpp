@@ -152,7 +152,7 @@ TEST_CASE("risk grid: bilinear lookup by world point", "[risk]") {
   CHECK(map.risk_at(Vec2(-100.0, -100.0)) == map.risk({0, 0}));
 }
 
-TEST_CASE("risk grid: a source writes only into its window; bad ids are rejected", "[risk]") {
+TEST_CASE("risk grid: a source writes only into its window, bad ids are rejected", "[risk]") {
   RiskParams params;
   RiskGridMap map(100, 100, 0.1, Vec2::Zero(), params);
   RiskSource s;

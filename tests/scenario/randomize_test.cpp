@@ -40,7 +40,7 @@ const Scenario& base() {
 
 }  // namespace
 
-TEST_CASE("the same seed and trial give the same world; other trials differ", "[randomize]") {
+TEST_CASE("the same seed and trial give the same world, other trials differ", "[randomize]") {
   const Scenario a = draw_trial(base(), 7, 3), b = draw_trial(base(), 7, 3);
   CHECK(a.randomize.empty());
   CHECK(a.obstacles[0].behaviour.triggers[0].distance == b.obstacles[0].behaviour.triggers[0].distance);

@@ -225,7 +225,7 @@ TEST_CASE("R-A* does not cut corners and reports unreachable goals", "[rastar]")
   CHECK(same.cells.size() == 1);
 }
 
-TEST_CASE("R-A* is deterministic and reusable; risk maps of another geometry are resampled",
+TEST_CASE("R-A* is deterministic and reusable, risk maps of another geometry are resampled",
           "[rastar]") {
   RandomStream rng(77);
   Grid2D<uint8_t> occ = test::random_grid(rng, 40, 30, 0.2);

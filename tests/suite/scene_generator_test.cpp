@@ -74,7 +74,7 @@ TEST_CASE("every generated scene of every family passes the checks, and repeats 
   }
 }
 
-TEST_CASE("plaza_group: every starter is in a group of which one or two start; crowd: the walkers walk by social force",
+TEST_CASE("plaza_group: every starter is in a group of which one or two start, crowd: the walkers walk by social force",
           "[suite][generator]") {
   const SceneGenerator gen;
   for (int i = 0; i < 20; ++i) {

@@ -183,7 +183,7 @@ TEST_CASE("Jd EGO form is per axis with the velocity excess over ts^2", "[cost]"
   CHECK(feasibility_cost(q, ts, 2.0, 3.0, FeasibilityForm::Paper, g) > 0.0);
 }
 
-TEST_CASE("Jfit gradient matches central differences; along-track weighs less", "[cost][gradient]") {
+TEST_CASE("Jfit gradient matches central differences, along-track weighs less", "[cost][gradient]") {
   RandomStream rng(24);
   for (int trial = 0; trial < 10; ++trial) {
     const ControlPoints ref_q = wiggly_line(rng, 12, 0.2);
@@ -209,7 +209,7 @@ TEST_CASE("Jfit gradient matches central differences; along-track weighs less", 
   CHECK(fitness_cost(across, ref, 25, 1, g) == Approx(25 * fitness_cost(along, ref, 25, 1, g)));
 }
 
-TEST_CASE("Jr gradient matches central differences; predicted positions at t_i", "[cost][gradient]") {
+TEST_CASE("Jr gradient matches central differences, predicted positions at t_i", "[cost][gradient]") {
   RandomStream rng(25);
   const double ts = 0.25, t0 = 10.0, clearance = 1.0;
   for (int trial = 0; trial < 10; ++trial) {

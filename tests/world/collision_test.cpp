@@ -40,7 +40,7 @@ TEST_CASE("a walking person who runs into a hovering robot is a collision", "[wo
   CHECK(w.time() == Approx(4.5).margin(0.011));
 }
 
-TEST_CASE("passing a polygon within its Box2D skin is not a collision; clearance is exact", "[world][collision]") {
+TEST_CASE("passing a polygon within its Box2D skin is not a collision, clearance is exact", "[world][collision]") {
   Scenario s = empty_scenario();
   // A triangle whose top edge is y = -0.205: the robot disc on y = 0 passes 5 mm above it.
   s.obstacles.push_back(polygon("rock", SemanticClass::Unknown, {Vec2(2, -2), Vec2(6, -2), Vec2(4, -0.205)}));

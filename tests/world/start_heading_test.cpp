@@ -67,7 +67,7 @@ TEST_CASE("an intercepting walker meets a robot flying a straight line at consta
   }
 }
 
-TEST_CASE("toward_robot walks at where the robot was at the trigger; intercept falls back to it",
+TEST_CASE("toward_robot walks at where the robot was at the trigger, intercept falls back to it",
           "[world][heading]") {
   for (const auto mode : {Motion::HeadingMode::TowardRobot, Motion::HeadingMode::Intercept}) {
     Scenario s = empty_scenario();
