@@ -49,6 +49,7 @@ variants=(
   "former|all of the above: this project's former choices|replan_attempts=1 failed_replan=restart fresh_start_acceleration=measured safety_check_remainder=false safety_outside_map_blocked=false safety_in_every_state=false rebound_trigger=every_evaluation segmentation=control_points guide_failure=fail_plan max_collision_doublings=3 reallocation_stretch=uniform max_reallocations=3 target_velocity=v_max pair_memory=true local_target=line emergency_stop=brake replan_in=same_call pin_start=true short_plan_duration=trapezoid replan_path=straight lbfgs_max_linesearch=20 post_check=examined solver_error=keep_best new_pairs=new_points random_retry_path=two_quintics safety_sample_step_s=0 failure_count=every_failure|"
   "more_thuente|released EGO's Moré-Thuente line search (liblbfgs' third-case bound)|lbfgs_line_search=more_thuente|"
   "more_thuente_paper|Moré-Thuente with the paper's third-case bound|lbfgs_line_search=more_thuente_paper|"
+  "rebound_stop|a found obstacle ends the solve before the next line-search trial (released)|rebound_stop=next_trial|"
   "hull|EGO's per-axis hull test for reallocation (released)|reallocation_check=hull_per_axis|"
   "inflation|inflation without the robot radius (released: point robot, 0.099 m)|inflate_by_robot_radius=false|"
   "box|map box of +-5.5 m cleared per cloud (released)|map_ego_box_half_m=5.5|"

@@ -51,6 +51,10 @@ void ReboundParams::describe(ParamTable& t) {
   t.add("rebound_trigger", rebound_trigger,
         "when the iterate is tested for new obstacles: as released (gated, one-cell tolerance, "
         "failures) or at every evaluation (EGO: released)", {"released", "every_evaluation"});
+  t.add("rebound_stop", rebound_stop,
+        "when a found obstacle ends the solve: at the evaluation that finds it, or before the next "
+        "line-search trial, so that a solve converging there ends (EGO: next_trial)",
+        {"at_evaluation", "next_trial"});
   t.add("pair_memory", pair_memory,
         "keep the previous plan's anchor pairs while their obstacle is mapped (not in released EGO)");
   t.add("pair_memory_radius", pair_memory_radius,
@@ -181,6 +185,7 @@ ReboundResult ReboundOptimizer::optimize(UniformBspline& spline, const ReboundPr
   op.a_max = problem.a_max;
   const bool released = params_.rebound_trigger == "released";
   op.gate_restarts = released;
+  op.stop_at_next_evaluation = params_.rebound_stop == "next_trial";
   const bool risk_on = params_.use_risk && problem.predicted && !problem.predicted->objects.empty();
 
   AnchorPairs pairs(n);

@@ -57,6 +57,11 @@ struct ReboundParams {
   // "every_evaluation" at every evaluation, a point counting as known only
   // behind a plane, such runs dropped, and the test switched off after 20.
   std::string rebound_trigger = "released";
+  // When a found obstacle ends the solve: "at_evaluation", at the evaluation
+  // that finds it; "next_trial", before the next line-search trial, as EGO's
+  // progress callback does, so a solve the line search and the stopping test
+  // end at that very point ends converged, with the new pairs unused.
+  std::string rebound_stop = "at_evaluation";
   // Anchor-pair memory (our addition, not in the released EGO): a replan
   // starts from the previous trajectory, which no longer collides, so it
   // gets no pairs and smoothing erodes the clearance plan after plan. With

@@ -60,6 +60,7 @@ LbfgsSettings BsplineOptimizerParams::lbfgs() const {
   s.max_linesearch = lbfgs_max_linesearch;
   s.ftol = lbfgs_ftol;
   s.wolfe = lbfgs_wolfe;
+  s.stop_at_next_evaluation = stop_at_next_evaluation;
   s.line_search = lbfgs_line_search == "more_thuente"         ? LbfgsLineSearch::MoreThuenteReleased
                   : lbfgs_line_search == "more_thuente_paper" ? LbfgsLineSearch::MoreThuentePaper
                                                               : LbfgsLineSearch::NocedalWright;

@@ -54,6 +54,9 @@ struct BsplineOptimizerParams {
   bool gate_restarts = false;
   int gate_evaluations = 3;
   double gate_smoothness = 0.1;
+  // When a restart request ends an L-BFGS run (LbfgsSettings, same name; not
+  // a --set key: the rebound's `rebound_stop` sets it).
+  bool stop_at_next_evaluation = false;
 
   void describe(ParamTable& t);
   /// A copy with the refinement's gradient tolerance in lbfgs_epsilon.

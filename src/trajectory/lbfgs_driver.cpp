@@ -19,10 +19,11 @@ struct NonFiniteValue {};
 
 class GuardedFunctor {
  public:
-  GuardedFunctor(const LbfgsObjective& f, LbfgsOutcome& out, Eigen::VectorXd& best_x)
-      : f_(f), out_(out), best_x_(best_x) {}
+  GuardedFunctor(const LbfgsObjective& f, LbfgsOutcome& out, Eigen::VectorXd& best_x, bool defer_stop)
+      : f_(f), out_(out), best_x_(best_x), defer_stop_(defer_stop) {}
 
   double operator()(const Eigen::VectorXd& x, Eigen::VectorXd& grad) {
+    if (stop_pending_) throw StopRequested{};
     bool stop = false;
     const double fx = f_(x, grad, stop);
     ++out_.evaluations;
@@ -34,7 +35,8 @@ class GuardedFunctor {
     }
     if (stop) {
       out_.stop_x = x;
-      throw StopRequested{};
+      if (!defer_stop_) throw StopRequested{};
+      stop_pending_ = true;
     }
     return fx;
   }
@@ -43,7 +45,9 @@ class GuardedFunctor {
   const LbfgsObjective& f_;
   LbfgsOutcome& out_;
   Eigen::VectorXd& best_x_;
+  const bool defer_stop_;
   bool have_best_ = false;
+  bool stop_pending_ = false;
 };
 
 // more_thuente_search behind LBFGS++'s line-search interface: it moves x,
@@ -120,7 +124,7 @@ LbfgsOutcome run_lbfgs(const LbfgsObjective& f, Eigen::VectorXd& x, const LbfgsS
   param.linesearch = LBFGSpp::LBFGS_LINESEARCH_BACKTRACKING_STRONG_WOLFE;
 
   Eigen::VectorXd best_x = x;
-  GuardedFunctor functor(f, out, best_x);
+  GuardedFunctor functor(f, out, best_x, s.stop_at_next_evaluation);
   try {
     Eigen::VectorXd work = x;
     switch (s.line_search) {

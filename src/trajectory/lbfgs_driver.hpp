@@ -26,6 +26,11 @@ struct LbfgsSettings {
   double ftol = 1e-4;   // sufficient-decrease constant
   double wolfe = 0.9;   // curvature constant
   LbfgsLineSearch line_search = LbfgsLineSearch::NocedalWright;
+  // When the objective's stop request ends the run. false: at the evaluation
+  // that asks. true: at the next evaluation, before it is made, as released
+  // EGO's progress callback, asked before every line-search trial, ends it; a
+  // run that ends in between (converged, iteration cap) ends as it would.
+  bool stop_at_next_evaluation = false;
 };
 
 /// How a run ended.
@@ -43,7 +48,8 @@ enum class LbfgsStatus {
 const char* to_string(LbfgsStatus s);
 
 /// The objective: returns f(x), overwrites grad, and sets `stop` to true to
-/// end the run at this x (e.g. EGO's rebound restart).
+/// end the run at this x (e.g. EGO's rebound restart; see
+/// LbfgsSettings::stop_at_next_evaluation for when).
 using LbfgsObjective = std::function<double(const Eigen::VectorXd& x, Eigen::VectorXd& grad, bool& stop)>;
 
 /// Result of one run.

@@ -281,6 +281,51 @@ TEST_CASE("L-BFGS exceptions are caught and the best point is kept", "[optimizer
     CHECK(out.evaluations == 4);
     CHECK(out.stop_x.size() == 2);
   }
+  SECTION("a stop deferred to the next evaluation: the same point, or none when the run ends there") {
+    // f = |x - 2|^2. The stop is asked at an evaluation whose gradient
+    // passes the stopping test, which only the run's last evaluation does.
+    for (bool defer : {false, true}) {
+      LbfgsSettings ds = s;
+      ds.epsilon = 1e-6;
+      ds.epsilon_rel = 0.0;
+      ds.stop_at_next_evaluation = defer;
+      int calls = 0;
+      const LbfgsObjective f = [&](const Eigen::VectorXd& x, Eigen::VectorXd& g, bool& stop) {
+        ++calls;
+        g = 2.0 * (x.array() - 2.0).matrix();
+        stop = g.norm() <= ds.epsilon;
+        return (x.array() - 2.0).matrix().squaredNorm();
+      };
+      Eigen::VectorXd x = Eigen::VectorXd::Zero(2);
+      const LbfgsOutcome out = run_lbfgs(f, x, ds);
+      INFO("deferred " << defer << ": " << to_string(out.status) << " after " << calls);
+      // Deferred, the line search accepts the point and the stopping test
+      // ends the run before another trial; at once, the stop ends it first.
+      CHECK(out.status == (defer ? LbfgsStatus::Converged : LbfgsStatus::EarlyStop));
+      CHECK(out.evaluations == calls);
+      CHECK((x.array() - 2.0).abs().maxCoeff() < 1e-6);
+    }
+    // A stop asked mid-search ends the run before the next evaluation, at the
+    // point that asked.
+    for (bool defer : {false, true}) {
+      LbfgsSettings ds = s;
+      ds.stop_at_next_evaluation = defer;
+      int calls = 0;
+      Eigen::VectorXd asked;
+      const LbfgsObjective f = [&](const Eigen::VectorXd& x, Eigen::VectorXd& g, bool& stop) {
+        stop = ++calls == 4;
+        if (stop) asked = x;
+        g = 2.0 * (x.array() - 2.0).matrix() + Eigen::VectorXd::Constant(2, 4.0 * std::pow(x(0), 3));
+        g(1) = 2.0 * (x(1) - 2.0);
+        return (x.array() - 2.0).matrix().squaredNorm() + std::pow(x(0), 4);
+      };
+      Eigen::VectorXd x = Eigen::VectorXd::Zero(2);
+      const LbfgsOutcome out = run_lbfgs(f, x, ds);
+      CHECK(out.status == LbfgsStatus::EarlyStop);
+      CHECK(calls == 4);
+      CHECK(out.stop_x == asked);
+    }
+  }
   SECTION("settings the library rejects") {
     LbfgsSettings bad = s;
     bad.wolfe = 2.0;
