@@ -49,6 +49,9 @@ std::vector<RiskSource> path_map_risk_sources(const PathMap& map, const std::vec
 RiskGridMap path_map_risk_grid(const PathMap& map, const std::vector<MovableObstacle>& movable,
                                const PathBenchParams& params, const RiskParams& risk) {
   RiskGridMap grid(map.static_cells.width(), map.static_cells.height(), 1.0, Vec2::Zero(), risk);
+  // Lazy: R-A* reads a fraction of the cells, and every cell it reads is bit
+  // for bit the eager value (risk_grid_map.hpp).
+  grid.set_lazy();
   for (const RiskSource& s : path_map_risk_sources(map, movable, params)) grid.add_source(s);
   return grid;
 }
