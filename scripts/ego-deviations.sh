@@ -16,6 +16,20 @@ planners=${2:-ego,ranav}
 out=$(mktemp -d /tmp/ranav-ego-deviations.XXXXXX)
 trap 'rm -rf "$out"' EXIT
 
+# The former choices, one --set key each, as the ablation row
+# ablation/ego_reimplementation of `ranav reproduce` sets them: read from
+# ego_reimplementation_sets() in src/app/cmd_reproduce.cpp, so that the two
+# cannot drift apart.
+former=$(python3 - <<'PY'
+import re
+src = open("src/app/cmd_reproduce.cpp").read()
+body = re.search(r"ego_reimplementation_sets\(\) \{(.*?)\n\}", src, re.S).group(1)
+print(" ".join(re.findall(r'"([a-z_0-9]+=[^"]*)"', body)))
+PY
+)
+[[ -n "$former" ]] || { echo "ego-deviations.sh: no former keys in src/app/cmd_reproduce.cpp" >&2; exit 2; }
+nformer=$(wc -w <<< "$former")
+
 # name | what changes from the default | planner keys (set for every planner) | other --set lines
 variants=(
   "default|none (the released behaviour, as committed)||"
@@ -46,7 +60,7 @@ variants=(
   "two_quintics|the random retry as two quintics timed by the detour|random_retry_path=two_quintics|"
   "safety_step|the safety check's samples 0.05 m / v_max apart|safety_sample_step_s=0|"
   "failure_count|every failure counted for the random retry|failure_count=every_failure|"
-  "former|all of the above: this project's former choices|replan_attempts=1 failed_replan=restart fresh_start_acceleration=measured safety_check_remainder=false safety_outside_map_blocked=false safety_in_every_state=false rebound_trigger=every_evaluation segmentation=control_points guide_failure=fail_plan max_collision_doublings=3 reallocation_stretch=uniform max_reallocations=3 target_velocity=v_max pair_memory=true local_target=line emergency_stop=brake replan_in=same_call pin_start=true short_plan_duration=trapezoid replan_path=straight lbfgs_max_linesearch=20 post_check=examined solver_error=keep_best new_pairs=new_points random_retry_path=two_quintics safety_sample_step_s=0 failure_count=every_failure|"
+  "former|all of the above: this project's former choices|$former|"
   "more_thuente|released EGO's Moré-Thuente line search (liblbfgs' third-case bound)|lbfgs_line_search=more_thuente|"
   "more_thuente_paper|Moré-Thuente with the paper's third-case bound|lbfgs_line_search=more_thuente_paper|"
   "rebound_stop|a found obstacle ends the solve before the next line-search trial (released)|rebound_stop=next_trial|"
@@ -97,6 +111,6 @@ PY
 )
   shown=${keys:-$sets}
   [[ -n "$keys" && -n "$sets" ]] && shown="$keys $sets"
-  [[ "$name" == former ]] && shown="(the 27 keys above)"
+  [[ "$name" == former ]] && shown="(the $nformer keys of ablation/ego_reimplementation)"
   echo "| $what | ${shown:--} | $counts |"
 done
