@@ -102,6 +102,10 @@ void LocalOccupancyMap::integrate_accumulate(const Scan& scan) {
     const Cell c = logodds_.world_to_cell(ray.point);
     if (logodds_.in_bounds(c)) add_logodds(c.x, c.y, params_.l_hit);
   }
+  for (const Vec2& p : scan.hidden) {
+    const Cell c = logodds_.world_to_cell(p);
+    if (logodds_.in_bounds(c)) add_logodds(c.x, c.y, params_.l_hit);
+  }
 }
 
 void LocalOccupancyMap::integrate_ego(const Scan& scan) {
@@ -112,13 +116,15 @@ void LocalOccupancyMap::integrate_ego(const Scan& scan) {
     std::fill_n(logodds_.data().begin() + logodds_.index(x0, y), x1 - x0 + 1, 0.0f);
     std::fill_n(observed_.data().begin() + observed_.index(x0, y), x1 - x0 + 1, uint8_t{0});
   }
-  for (const ScanRay& ray : scan.rays) {
-    if (!ray.hit) continue;
-    const Cell c = logodds_.world_to_cell(ray.point);
-    if (!logodds_.in_bounds(c)) continue;
+  const auto mark = [&](const Vec2& p) {
+    const Cell c = logodds_.world_to_cell(p);
+    if (!logodds_.in_bounds(c)) return;
     logodds_[c] = static_cast<float>(params_.l_max);
     observed_[c] = 1;
-  }
+  };
+  for (const ScanRay& ray : scan.rays)
+    if (ray.hit) mark(ray.point);
+  for (const Vec2& p : scan.hidden) mark(p);
 }
 
 void LocalOccupancyMap::rebuild_inflation() {

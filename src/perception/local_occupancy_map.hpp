@@ -12,6 +12,8 @@
 //    `ego_box_half_m` around the robot is cleared on every scan and the
 //    scan's hits are re-marked; nothing in the box is remembered, and
 //    unknown counts as free.
+// In both, the points a sensor without occlusion reports behind the beams'
+// first hits (Scan::hidden) are hits too.
 // Queries and the exported grid see obstacles inflated by `inflation_m`.
 #pragma once
 #include <cstdint>

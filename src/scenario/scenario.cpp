@@ -44,6 +44,9 @@ void SensorSpec::describe(ParamTable& t) {
   t.add("range_noise", range_noise, "standard deviation of Gaussian range noise (m)", 0, 10);
   t.add("latency_s", latency_s,
         "time from the capture of a scan until the planner receives it; its time stays the capture time (s)", 0, 10);
+  t.add("occlusion", occlusion,
+        "a beam stops at the first obstacle; false: the obstacles behind it are reported too, to the local map "
+        "only (the released EGO simulator sees through walls)");
 }
 
 const std::vector<ReactionPreset>& reaction_presets() {

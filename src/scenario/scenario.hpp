@@ -117,6 +117,10 @@ struct SensorSpec {
   double range_noise = 0.0;     // m, standard deviation of Gaussian range noise
   // s from the capture of a scan until the planner receives it
   double latency_s = quadrotor_reaction::kSensorLatencyS;
+  // A beam stops at the first obstacle. false: it also reports every
+  // obstacle behind (Scan::hidden), as the released EGO-Planner simulator's
+  // cloud, which sees through walls.
+  bool occlusion = true;
   void describe(ParamTable& t);
 };
 

@@ -21,6 +21,23 @@ double Lidar2D::ray_angle(int i) const {
   return deg2rad(-0.5 * spec_.fov_deg + static_cast<double>(i) * spec_.resolution_deg);
 }
 
+void Lidar2D::add_hidden(const World& world, const Vec2& origin, const Vec2& dir, RayHit hit,
+                         std::vector<Vec2>& out) const {
+  // Box2D reports no shape a ray starts inside, so each cast from the last
+  // entry point, skipping that obstacle, finds the next one along the beam
+  // (an obstacle re-entered after a gap is missed; the cap bounds a beam
+  // through many touching shapes).
+  constexpr int kMaxHiddenPerBeam = 64;
+  double range = hit.range;
+  for (int k = 0; k < kMaxHiddenPerBeam && range < spec_.range; ++k) {
+    const Vec2 from = origin + range * dir;
+    hit = world.ray_cast(from, origin + spec_.range * dir, hit.obstacle);
+    if (!hit.hit) return;
+    range += hit.range;
+    out.push_back(origin + range * dir);
+  }
+}
+
 Scan Lidar2D::scan(const World& world, double t) {
   Scan s;
   s.t = t;
@@ -40,6 +57,7 @@ Scan Lidar2D::scan(const World& world, double t) {
       ray.range = std::clamp(hit.range + noise, 0.0, spec_.range);
       ray.object_id = hit.obstacle;
       ray.cls = world.obstacle(hit.obstacle).cls;
+      if (!spec_.occlusion) add_hidden(world, s.origin, dir, hit, s.hidden);
     } else {
       ray.range = spec_.range;
     }

@@ -1,5 +1,6 @@
 // A 2-D scanning LiDAR on the robot: one Box2D ray cast per beam from the
-// robot's centre, with real occlusion (a beam stops at the first obstacle),
+// robot's centre, with real occlusion (a beam stops at the first obstacle;
+// SensorSpec::occlusion off also lists what lies behind, Scan::hidden),
 // Gaussian range noise and the hit obstacle's ground-truth id and class on
 // each beam (as in the paper's simulation).
 #pragma once
@@ -10,6 +11,7 @@
 namespace ranav {
 
 class World;
+struct RayHit;
 
 class Lidar2D {
  public:
@@ -28,6 +30,11 @@ class Lidar2D {
   Scan scan(const World& world, double t);
 
  private:
+  /// Appends the entry points of the obstacles behind `hit` on the beam
+  /// from `origin` along `dir` (the sensor without occlusion).
+  void add_hidden(const World& world, const Vec2& origin, const Vec2& dir, RayHit hit,
+                  std::vector<Vec2>& out) const;
+
   SensorSpec spec_;
   RandomStream noise_;
   int ray_count_ = 0;

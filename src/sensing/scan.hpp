@@ -46,6 +46,11 @@ struct Scan {
   Vec2 origin = Vec2::Zero();
   double range_max = 0.0;
   std::vector<ScanRay> rays;
+  /// With SensorSpec::occlusion off, the entry point of every obstacle a
+  /// beam crosses behind its first hit (beam by beam, near to far); empty
+  /// otherwise. Only the local occupancy map reads them: the released EGO
+  /// simulator's cloud is a map, not beams a tracker could follow.
+  std::vector<Vec2> hidden;
   /// A 3-D scan taken at the same time, for a planner that asked for one
   /// (Planner::cloud_period_s); null otherwise.
   std::shared_ptr<const Scan3D> cloud;

@@ -76,6 +76,23 @@ TEST_CASE("ego mode forgets cells outside the re-marked region, accumulate mode 
   }
 }
 
+TEST_CASE("both modes mark the points a sensor without occlusion reports behind a face",
+          "[perception][occupancy]") {
+  const std::vector<SynthObject> world{building(0, Vec2(0.0, 3.5), Vec2(2.0, 0.5))};
+  Scan scan = make_scan(world, Vec2::Zero(), 0.0, sensor());
+  const Vec2 behind(0.05, 6.05);
+  for (const std::string mode : {"accumulate", "ego"}) {
+    LocalOccupancyMap without(params(mode)), with(params(mode));
+    without.update(scan);
+    CHECK(without.state(behind) != CellState::Occupied);
+    Scan through = scan;
+    through.hidden.push_back(behind);
+    with.update(through);
+    CHECK(with.state(behind) == CellState::Occupied);
+    CHECK(with.occupied(behind + Vec2(0.0, 0.15)));
+  }
+}
+
 TEST_CASE("the window rolls with the robot and keeps cells on a fixed lattice", "[perception][occupancy]") {
   const std::vector<SynthObject> world{building(0, Vec2(3.0, 0.0), Vec2(0.5, 2.0))};
   LocalOccupancyMap map(params("accumulate"));

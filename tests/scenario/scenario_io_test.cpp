@@ -264,6 +264,8 @@ TEST_CASE("robot, sensor and trials ranges are the same in the schema and in des
       REQUIRE(p.contains(e.key));
       if (e.kind == ParamInfo::Kind::String) {
         CHECK(p[e.key]["enum"] == nlohmann::json(e.choices));
+      } else if (e.kind == ParamInfo::Kind::Bool) {
+        CHECK(p[e.key]["type"] == "boolean");
       } else {
         CHECK(p[e.key]["minimum"].get<double>() == e.lo);
         CHECK(p[e.key]["maximum"].get<double>() == e.hi);

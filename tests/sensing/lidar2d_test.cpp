@@ -70,6 +70,30 @@ TEST_CASE("a person behind a building is not in the scan", "[sensing][lidar]") {
   CHECK(seen.count(2) == 1);
 }
 
+TEST_CASE("without occlusion the beam also reports what lies behind, as the released simulator",
+          "[sensing][lidar]") {
+  Scenario s = empty_scenario();
+  s.obstacles.push_back(box("house", SemanticClass::Building, Vec2(6, 0), Vec2(1, 3)));
+  s.obstacles.push_back(circle("hidden", SemanticClass::Person, Vec2(9, 0), 0.3));
+  World w(s);
+  Lidar2D occluding(s.sensor, stream());
+  const Scan a = occluding.scan(w, 0.0);
+  CHECK(a.hidden.empty());
+  s.sensor.occlusion = false;
+  Lidar2D through(s.sensor, stream());
+  const Scan b = through.scan(w, 0.0);
+  // The beams themselves are the same: first hits only.
+  REQUIRE(b.rays.size() == a.rays.size());
+  for (size_t i = 0; i < a.rays.size(); ++i) CHECK(b.rays[i].range == a.rays[i].range);
+  // Behind the house's face at x = 5, the east beam enters the person at x = 8.7.
+  bool person_face = false;
+  for (const Vec2& p : b.hidden) {
+    CHECK(p.x() > 5.0);
+    if (std::abs(p.y()) < 1e-9 && std::abs(p.x() - 8.7) < 1e-6) person_face = true;
+  }
+  CHECK(person_face);
+}
+
 TEST_CASE("the scan has the configured number of beams in a fixed angular order", "[sensing][lidar]") {
   Scenario s = empty_scenario();
   World w(s);
