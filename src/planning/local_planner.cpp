@@ -47,6 +47,10 @@ void FsmParams::describe(ParamTable& t) {
   t.add("replan_in", replan_in,
         "a replan triggered in EXEC_TRAJ runs in the same call, or in the next from REPLAN_TRAJ "
         "(EGO: next_call)", {"same_call", "next_call"});
+  t.add("trajectory_end", trajectory_end,
+        "a trajectory flown to its end away from the goal: a remainder attempt, then a fresh plan; or "
+        "released EGO's WAIT_TARGET, hovering there with no target (EGO: wait_target)",
+        {"replan", "wait_target"});
   t.add("target_velocity", target_velocity,
         "the local target's velocity: from EGO's minimum-snap global reference, or v_max along the "
         "start-goal line (EGO: global_reference)", {"global_reference", "v_max"});
@@ -95,6 +99,7 @@ void LocalPlanner::reset(const RobotState& start, const Vec2& goal, const RobotL
   best_goal_time_ = start.t;
   consecutive_failures_ = 0;
   gen_failed_last_ = false;
+  target_dropped_ = false;
   global_.reset();
   if (params_.fsm.target_velocity == "global_reference" ||
       params_.fsm.local_target == "global_reference")
@@ -266,8 +271,9 @@ bool LocalPlanner::plan_from_current_traj(double t, std::string& why) {
 }
 
 bool LocalPlanner::replan_current(double t, std::string& why) {
-  // A trajectory flown to its end has one remainder attempt, then a fresh plan.
-  const bool ended = t >= traj_->end_time();
+  // A trajectory flown to its end has one remainder attempt, then a fresh
+  // plan; released EGO plans from its end state with every attempt.
+  const bool ended = params_.fsm.trajectory_end == "replan" && t >= traj_->end_time();
   if (ended ? make_plan(t, traj_->sample(t), true, why) : plan_from_current_traj(t, why)) {
     state_ = FsmState::ExecTraj;
     return true;
@@ -339,7 +345,7 @@ PlanResult LocalPlanner::step(const PlannerInput& in) {
   // The safety check (20 Hz) runs whenever a planned trajectory is followed,
   // also while new plans keep failing.
   const bool check_now = params_.safety.in_every_state || state_ != FsmState::EmergencyStop;
-  if (traj_ && check_now && t >= next_safety_t_) {
+  if (traj_ && check_now && !target_dropped_ && t >= next_safety_t_) {
     next_safety_t_ += 1.0 / params_.safety.rate_hz;
     if (next_safety_t_ <= t) next_safety_t_ = t + 1.0 / params_.safety.rate_hz;
     const SafetyVerdict v =
@@ -350,6 +356,7 @@ PlanResult LocalPlanner::step(const PlannerInput& in) {
   switch (state_) {
     case FsmState::Init:
     case FsmState::WaitTarget:
+      if (target_dropped_) return keep;  // EGO waits for a target the trial never gives again
       state_ = FsmState::GenNewTraj;
       [[fallthrough]];
     case FsmState::GenNewTraj: {
@@ -378,8 +385,14 @@ PlanResult LocalPlanner::step(const PlannerInput& in) {
   }
 
   // EXEC_TRAJ: the replanning thresholds.
-  if (dg < params_.fsm.thresh_no_replan) return keep;
   const bool ended = t >= traj_->end_time();
+  if (ended && params_.fsm.trajectory_end == "wait_target") {
+    // EGO tests the end first, so this holds near the goal too.
+    state_ = FsmState::WaitTarget;
+    target_dropped_ = true;
+    return keep;
+  }
+  if (dg < params_.fsm.thresh_no_replan) return keep;
   if (ended || (in.state.p - traj_start_pos_).norm() >= params_.fsm.thresh_replan) {
     if (!ended && params_.fsm.replan_in == "next_call") {
       state_ = FsmState::ReplanTraj;

@@ -79,6 +79,12 @@ struct FsmParams {
   // A replan triggered in EXEC_TRAJ runs in the "same_call", or in the
   // "next_call" from REPLAN_TRAJ (EGO changes state and plans 10 ms later).
   std::string replan_in = "next_call";
+  // A trajectory flown to its end away from the goal: "replan", one
+  // remainder attempt and then a fresh plan; "wait_target", released EGO's
+  // WAIT_TARGET, its state for a reached goal: no target, no safety check,
+  // no more plans, the robot hovers where the trajectory ended (a REPLAN_TRAJ
+  // retry from an ended trajectory keeps all attempts, as released).
+  std::string trajectory_end = "replan";
   void describe(ParamTable& t);
 };
 
@@ -183,6 +189,7 @@ class LocalPlanner : public Planner {
   int consecutive_failures_ = 0;  // make_plan() failures since the last success (EGO's count)
   bool solve_failed_ = false;     // the last make_plan_once() failed in the rebound solves
   bool gen_failed_last_ = false;  // the previous GEN_NEW_TRAJ call failed
+  bool target_dropped_ = false;   // trajectory_end=wait_target: EGO's have_target_ cleared
 };
 
 }  // namespace ranav

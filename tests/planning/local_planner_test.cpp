@@ -120,6 +120,43 @@ TEST_CASE("a replan triggered in EXEC_TRAJ runs one call later from REPLAN_TRAJ,
   }
 }
 
+TEST_CASE("a trajectory flown to its end away from the goal: a fresh plan, or EGO's WAIT_TARGET",
+          "[planning][fsm]") {
+  for (const std::string end : {"replan", "wait_target"}) {
+    INFO(end);
+    LocalPlannerParams lp;
+    lp.fsm.trajectory_end = end;
+    lp.fsm.thresh_replan = 1000.0;  // no replan on the way: the trajectory is flown to its end
+    PlannerInput in;
+    PlanResult r;
+    const Scan free_space = ring_scan(0.0, 0.0);
+    const std::unique_ptr<LocalPlanner> p = ego_after_first_plan(lp, in, free_space, r);
+    const TrajectoryPtr traj = r.trajectory;
+    // The robot flies the plan to its end, 7.5 m short of the goal 20 m away.
+    for (double t = 0.01; t < traj->end_time(); t += 0.01) {
+      in.t = t;
+      in.state.p = traj->sample(t).p;
+      in.state.v = traj->sample(t).v;
+      REQUIRE_FALSE(p->plan(in).planned);
+    }
+    in.state.p = traj->sample(traj->end_time()).p;
+    in.state.v = Vec2::Zero();
+    REQUIRE((in.goal - in.state.p).norm() > 5.0);
+    int plans = 0;
+    for (int k = 0; k < 100; ++k) {
+      in.t = traj->end_time() + 0.01 * k;
+      plans += p->plan(in).planned ? 1 : 0;
+    }
+    if (end == "replan") {
+      CHECK(plans >= 1);
+      CHECK(p->state() == FsmState::ExecTraj);
+    } else {
+      CHECK(plans == 0);
+      CHECK(p->state() == FsmState::WaitTarget);
+    }
+  }
+}
+
 TEST_CASE("EGO's local target is the first point of its global reference a horizon away",
           "[planning][fsm]") {
   for (const std::string how : {"global_reference", "line"}) {
