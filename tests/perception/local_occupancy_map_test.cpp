@@ -93,6 +93,30 @@ TEST_CASE("both modes mark the points a sensor without occlusion reports behind 
   }
 }
 
+TEST_CASE("ego mode keeps marks outside its box until they leave the window",
+          "[perception][occupancy]") {
+  // Released EGO clears a +-5.5 m box per cloud and never clears its fixed
+  // map outside it; a window larger than the scene stands in for that map.
+  const std::vector<SynthObject> seen{person(0, Vec2(0.0, 7.0))};
+  const std::vector<SynthObject> gone{};
+  const Vec2 face(0.0, 6.72);
+  for (const double window : {20.0, 50.0}) {
+    INFO(window);
+    OccupancyParams p = params("ego");
+    p.ego_box_half_m = 5.5;
+    p.window_m = window;
+    LocalOccupancyMap map(p);
+    map.update(make_scan(seen, Vec2::Zero(), 0.0, sensor()));
+    REQUIRE(map.state(face) == CellState::Occupied);
+    // The person has left; 8 m from the robot the mark is outside the box.
+    map.update(make_scan(gone, Vec2(0.0, -1.3), 0.1, sensor()));
+    CHECK(map.state(face) == CellState::Occupied);
+    // 17 m away it is outside a 20 m window, still inside a 50 m one.
+    map.update(make_scan(gone, Vec2(0.0, -10.3), 0.2, sensor()));
+    CHECK((map.state(face) == CellState::Occupied) == (window == 50.0));
+  }
+}
+
 TEST_CASE("the window rolls with the robot and keeps cells on a fixed lattice", "[perception][occupancy]") {
   const std::vector<SynthObject> world{building(0, Vec2(3.0, 0.0), Vec2(0.5, 2.0))};
   LocalOccupancyMap map(params("accumulate"));
