@@ -11,6 +11,11 @@ void AnchorPairParams::describe(ParamTable& t) {
         "fraction of the control polygon examined for collisions (EGO: 2/3)", 0.05, 1);
   t.add("guide_max_expansions", guide_max_expansions,
         "expansion cap of one guide-path A* (replaces the wall-clock limit)", 1, 1e8);
+  t.add("guide_corner_cutting", guide_corner_cutting,
+        "the guide A*'s diagonal steps may pass between two blocked cells (EGO: true)");
+  t.add("guide_requeue", guide_requeue,
+        "the guide A* re-queues an open node reached more cheaply (EGO: false, it keeps its first "
+        "place in the open list)");
   t.add("guide_failure", guide_failure,
         "when a run of colliding control points has no guide path: keep the other runs' pairs, or "
         "fail the plan (EGO: keep_pairs)", {"keep_pairs", "fail_plan"});
@@ -100,6 +105,8 @@ std::vector<CollisionSegment> find_edge_segments(const ControlPoints& q, const O
 AnchorPairBuilder::AnchorPairBuilder(AnchorPairParams params) : params_(params) {
   AStarParams ap;
   ap.max_expansions = params_.guide_max_expansions;
+  ap.corner_cutting = params_.guide_corner_cutting;
+  ap.requeue = params_.guide_requeue;
   search_ = AStarSearch(ap);
 }
 

@@ -19,6 +19,10 @@ namespace ranav {
 struct AnchorPairParams {
   double check_fraction = 2.0 / 3.0;  // fraction of the control polygon examined (EGO: the nearest 2/3)
   int guide_max_expansions = 20000;   // expansion cap of one guide A* (replaces EGO's wall-clock limit)
+  // The guide A* as released: diagonal steps that cut corners, and no
+  // re-queue of an open node reached more cheaply (AStarParams).
+  bool guide_corner_cutting = false;
+  bool guide_requeue = true;
   // When no guide path is found for a run: "keep_pairs" keeps the pairs of
   // the other runs and goes on (EGO), "fail_plan" fails the plan.
   std::string guide_failure = "keep_pairs";

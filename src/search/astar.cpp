@@ -15,7 +15,7 @@ inline double octile_value(int64_t s, int64_t d) {
 }  // namespace
 
 GridPath AStarSearch::search(const Grid2D<uint8_t>& grid, Cell start, Cell goal, CellRule rule) {
-  return search(GridGraph(grid, rule), start, goal);
+  return search(GridGraph(grid, rule, params_.corner_cutting), start, goal);
 }
 
 GridPath AStarSearch::search(const GridGraph& graph, Cell start, Cell goal) {
@@ -48,8 +48,9 @@ GridPath AStarSearch::search(const GridGraph& graph, Cell start, Cell goal) {
     const OpenEntry<uint64_t> top = open_.pop();
     auto& node = nodes_[top.index];
     const double g_node = octile_value(node.g.straight, node.g.diagonal);
-    // Stale entry: the node was closed, or reached more cheaply after the push.
-    if (node.closed || !carries_g(top, g_node)) continue;
+    // Stale entry: the node was closed, or reached more cheaply after the
+    // push (without re-queueing, the first entry stays the live one).
+    if (node.closed || (params_.requeue && !carries_g(top, g_node))) continue;
     if (result.expansions >= params_.max_expansions) {
       result.status = SearchStatus::CapReached;
       return result;
@@ -76,7 +77,9 @@ GridPath AStarSearch::search(const GridGraph& graph, Cell start, Cell goal) {
         const auto& next = nodes_[ni];
         if (next.closed || g >= octile_value(next.g.straight, next.g.diagonal)) continue;
       }
+      const bool open_already = nodes_.reached(ni);
       nodes_.reach(ni, g_next, static_cast<int32_t>(top.index));
+      if (open_already && !params_.requeue) continue;
       const Cell nc{c.x + kGridMoves[k].dx, c.y + kGridMoves[k].dy};
       open_.push(best_first_entry(f_of(g_next, nc), g, ni));
     }

@@ -13,7 +13,8 @@
 // f; among equal f the largest g (the node deepest along its path, which keeps
 // the search on one of the equally short paths instead of widening over all of
 // them); among equal f and g the smallest cell index (row-major). Only a
-// strictly smaller g updates a node.
+// strictly smaller g updates a node. AStarParams can ask for released
+// EGO-Planner's guide search instead: corner cutting and no re-queue.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -30,6 +31,14 @@ namespace ranav {
 struct AStarParams {
   int max_expansions = 50'000'000;  // node expansions per search before giving up with CapReached
   double heuristic_weight = 1.0;    // f = g + w h; 1 is optimal A*, w > 1 is weighted A* (w-suboptimal)
+  // Released EGO's guide A*: diagonal steps may cut corners (search(grid, ...)
+  // reads the grid so), and a node already open that is reached more
+  // cheaply takes the new g and parent but keeps its place in the open list
+  // (its first entry pops it; EGO mutates the key of a node inside its
+  // std::priority_queue, whose order is then undefined: this is the
+  // reading where the heap does not move it).
+  bool corner_cutting = false;
+  bool requeue = true;
 
   void describe(ParamTable& t) {
     t.add("max_expansions", max_expansions, "node expansions per search before giving up", 1, 2e9);

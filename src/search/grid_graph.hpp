@@ -49,7 +49,11 @@ inline void grid_move_offsets(int width, int (&offset)[kGridMoveCount]) {
 /// outlive the view.
 class GridGraph {
  public:
-  GridGraph(const Grid2D<uint8_t>& grid, CellRule rule) : grid_(&grid), rule_(rule) {}
+  /// `corner_cutting`: a diagonal step needs only its target cell to be of
+  /// the source's class (released EGO's guide A*), not both cells it passes
+  /// between.
+  GridGraph(const Grid2D<uint8_t>& grid, CellRule rule, bool corner_cutting = false)
+      : grid_(&grid), rule_(rule), corner_cutting_(corner_cutting) {}
 
   int width() const { return grid_->width(); }
   int height() const { return grid_->height(); }
@@ -75,7 +79,7 @@ class GridGraph {
     const uint8_t c = cell_class(x, y);
     if (c == kTerrainBlocked || cell_class(nx, ny) != c) return false;
     // No corner cutting: a diagonal passes between (nx, y) and (x, ny).
-    return !m.diagonal || (cell_class(nx, y) == c && cell_class(x, ny) == c);
+    return !m.diagonal || corner_cutting_ || (cell_class(nx, y) == c && cell_class(x, ny) == c);
   }
   /// Cost of move k, in grid units (cells times resolution).
   double step_cost(int k) const { return kGridMoves[k].diagonal ? diagonal_cost() : resolution(); }
@@ -84,6 +88,7 @@ class GridGraph {
  private:
   const Grid2D<uint8_t>* grid_;
   CellRule rule_;
+  bool corner_cutting_ = false;
 };
 
 /// Length of a cell path in grid units, or +infinity when a step is not an

@@ -82,6 +82,28 @@ TEST_CASE("a run without a guide path fails the plan, or keeps the other runs' p
   CHECK(near_ring == 0);
 }
 
+TEST_CASE("released EGO's guide A* cuts the corners of a wall of diagonal cells", "[planning][anchors]") {
+  // A diamond of single cells around (9, 0), joined only at their corners:
+  // closed to a search that does not cut corners, open to one that does.
+  OccupancyGrid g = test::disc_grid(Vec2(5.0, 0.3), 1.0);
+  const Cell c = g.world_to_cell(Vec2(9.0, 0.0));
+  for (int y = 0; y < g.height(); ++y)
+    for (int x = 0; x < g.width(); ++x) g(x, y) = std::abs(x - c.x) + std::abs(y - c.y) == 8 ? 1 : 0;
+  const UniformBspline s = test::straight_spline(14.0);
+  const ControlPoints& q = s.control_points();
+  int with_pairs[2] = {0, 0};
+  for (const bool cut : {false, true}) {
+    AnchorPairParams ap;
+    ap.check_fraction = 1.0;
+    ap.guide_corner_cutting = cut;
+    AnchorPairs pairs;
+    REQUIRE(AnchorPairBuilder(ap).build(q, g, pairs));
+    for (int i = 0; i < q.cols(); ++i) with_pairs[cut] += pairs[i].empty() ? 0 : 1;
+  }
+  CHECK(with_pairs[0] == 0);  // keep_pairs: the runs without a guide path go without pairs
+  CHECK(with_pairs[1] > 0);
+}
+
 TEST_CASE("EGO's edge segmentation finds an obstacle between control points and merges close runs",
           "[planning][anchors]") {
   const UniformBspline s = test::straight_spline(12.0);

@@ -103,6 +103,46 @@ TEST_CASE("A* never cuts a corner", "[astar]") {
   }
 }
 
+TEST_CASE("released EGO's guide A* cuts corners when asked", "[astar]") {
+  Grid2D<uint8_t> g(2, 2);
+  g(1, 0) = 1;
+  g(0, 1) = 1;
+  AStarParams cut;
+  cut.corner_cutting = true;
+  const GridPath p = astar_search(g, {0, 0}, {1, 1}, CellRule::Occupancy, cut);
+  REQUIRE(p.status == SearchStatus::Found);
+  CHECK(p.cost == Approx(std::sqrt(2.0)));
+  CHECK(p.cells == std::vector<Cell>{{0, 0}, {1, 1}});
+  // The target cell itself must still be free.
+  g(1, 1) = 1;
+  CHECK(astar_search(g, {0, 0}, {1, 1}, CellRule::Occupancy, cut).status == SearchStatus::NoPath);
+}
+
+TEST_CASE("without re-queueing, as released EGO, A* finds the same cells but not always the shortest path",
+          "[astar]") {
+  TestRng rng(20261222);
+  AStarParams released;
+  released.requeue = false;
+  AStarSearch optimal, eg(released);
+  int longer = 0, found = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const int w = 5 + rng.below(30), h = 5 + rng.below(30);
+    const Grid2D<uint8_t> g = random_grid(rng, w, h, 0.3, false);
+    const Cell s{rng.below(w), rng.below(h)}, t{rng.below(w), rng.below(h)};
+    const GridPath a = optimal.search(g, s, t), b = eg.search(g, s, t);
+    REQUIRE(a.status == b.status);
+    if (a.status != SearchStatus::Found) continue;
+    ++found;
+    CHECK(b.cost >= a.cost - 1e-9);
+    CHECK(b.cost == Approx(grid_path_cost(GridGraph(g, CellRule::Occupancy), b.cells)));
+    if (b.cost > a.cost + 1e-9) ++longer;
+  }
+  INFO("longer " << longer << " of " << found);
+  CHECK(found > 100);
+  CHECK(longer > 0);
+  CHECK(longer < found / 4);
+}
+
 TEST_CASE("A* start and goal edge cases", "[astar]") {
   Grid2D<uint8_t> g(5, 5);
   g(2, 2) = 1;
