@@ -28,6 +28,10 @@ void FrontEndParams::describe(ParamTable& t) {
   t.add("random_retry_path", random_retry_path,
         "the random retry's path: two quintics meeting at the point, or EGO's minimum-snap "
         "polynomial through it (EGO: min_snap)", {"two_quintics", "min_snap"});
+  t.add("fresh_sampling", fresh_sampling,
+        "samples of a fresh plan's polynomial: an even split of its duration, or EGO's every ts "
+        "short of its end, ts shrunk by 1.5 until samples are 1.5 ctrl_pt_dist apart or closer "
+        "(EGO: released)", {"intervals", "released"});
 }
 
 double polyline_length(const std::vector<Vec2>& pts) {
@@ -91,6 +95,22 @@ struct Quintic {
     for (int k = 4; k >= 0; --k) p = p * s + c.col(k);
     return p;
   }
+  Vec2 acceleration(double s) const {
+    Vec2 a = 20.0 * c.col(5);
+    for (int k = 4; k >= 2; --k) a = a * s + static_cast<double>(k * (k - 1)) * c.col(k);
+    return a;
+  }
+};
+
+/// A fresh plan's path: one quintic on [0, T], or two meeting at T / 2.
+struct FreshPath {
+  Quintic first;
+  std::optional<Quintic> second;
+  double T;
+  Vec2 at(double s) const { return second && s > 0.5 * T ? second->at(s - 0.5 * T) : first.at(s); }
+  Vec2 acceleration(double s) const {
+    return second && s > 0.5 * T ? second->acceleration(s - 0.5 * T) : first.acceleration(s);
+  }
 };
 
 /// Points every `spacing` of arc length along `path` (from its start), then `last`.
@@ -109,13 +129,41 @@ std::vector<Vec2> resample_every(const std::vector<Vec2>& path, double spacing, 
 }
 
 UniformBspline fit_and_pin(const std::vector<Vec2>& pts, const FrontEndRequest& req, double ts,
-                           bool pin) {
+                           bool pin, const Vec2& end_acc = Vec2::Zero()) {
   UniformBspline s =
-      fit_uniform_bspline(pts, req.start.v, req.target_vel, req.start.a, Vec2::Zero(), ts, req.t0);
+      fit_uniform_bspline(pts, req.start.v, req.target_vel, req.start.a, end_acc, ts, req.t0);
   if (!pin) return s;
   ControlPoints q = s.control_points();
   pin_start_state(q, ts, req.start.p, req.start.v, req.start.a);
   return UniformBspline(q, ts, req.t0);
+}
+
+/// EGO's sampling of a fresh polynomial (FrontEndParams::fresh_sampling).
+UniformBspline sample_released(const FreshPath& path, const FrontEndRequest& req, double ts_nominal,
+                               const FrontEndParams& params) {
+  const double max_gap = 1.5 * params.ctrl_pt_dist;
+  std::vector<Vec2> pts;
+  double ts = 1.5 * ts_nominal, t_last = 0.0;
+  bool too_far = false;
+  // The floor on ts only bounds the loop for a degenerate duration.
+  do {
+    ts /= 1.5;
+    pts.clear();
+    too_far = false;
+    Vec2 last = path.at(0.0);
+    double t = 0.0;
+    for (; t < path.T; t += ts) {
+      const Vec2 p = path.at(t);
+      if ((p - last).norm() > max_gap) {
+        too_far = true;
+        break;
+      }
+      last = p;
+      pts.push_back(p);
+    }
+    t_last = t - ts;
+  } while ((too_far || pts.size() < 7) && ts > 1e-6);
+  return fit_and_pin(pts, req, ts, params.pin_start, path.acceleration(t_last));
 }
 
 }  // namespace
@@ -143,6 +191,8 @@ std::optional<UniformBspline> EgoFrontEnd::fresh(const FrontEndRequest& req,
                      req.target(k), req.target_vel(k), 0.0, v_via(k), a_via(k));
     const Quintic first(req.start.p, req.start.v, req.start.a, via, v_via, a_via, 0.5 * T);
     const Quintic second(via, v_via, a_via, req.target, req.target_vel, Vec2::Zero(), 0.5 * T);
+    if (params_.fresh_sampling == "released")
+      return sample_released(FreshPath{first, second, T}, req, ts_nominal, params_);
     const int k = 2 * std::max((params_.min_segments + 1) / 2, static_cast<int>(std::ceil(0.5 * T / ts_nominal)));
     const double ts = T / k;
     std::vector<Vec2> pts;
@@ -157,6 +207,8 @@ std::optional<UniformBspline> EgoFrontEnd::fresh(const FrontEndRequest& req,
   const double ts = T / k;
   const Quintic poly(req.start.p, req.start.v, req.start.a, req.target, req.target_vel,
                      Vec2::Zero(), T);
+  if (params_.fresh_sampling == "released")
+    return sample_released(FreshPath{poly, std::nullopt, T}, req, ts_nominal, params_);
   std::vector<Vec2> pts;
   pts.reserve(k + 1);
   for (int i = 0; i <= k; ++i) pts.push_back(poly.at(T * i / k));

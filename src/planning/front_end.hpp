@@ -45,6 +45,14 @@ struct FrontEndParams {
   // "min_snap", EGO's one minimum-snap polynomial, half of the straight
   // plan's time on each side (the point's velocity and acceleration free).
   std::string random_retry_path = "min_snap";
+  // How a fresh plan's polynomial (the random retry's too) is sampled:
+  // "intervals", an even split of its duration into ceil(T / ts) intervals
+  // (at least min_segments), the target the last sample; or "released",
+  // EGO's: every ts from 0 while t < T (the target itself not sampled, the
+  // end acceleration the polynomial's at the last sample), ts divided by 1.5
+  // until neighbouring samples are at most 1.5 ctrl_pt_dist apart and there
+  // are at least 7.
+  std::string fresh_sampling = "intervals";
   double planning_horizon = 7.5;  // for that limit (set from the FSM's, not a --set key)
   void describe(ParamTable& t);
 };

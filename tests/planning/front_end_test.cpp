@@ -108,3 +108,47 @@ TEST_CASE("the random retry passes its point: two quintics, or EGO's minimum-sna
   CHECK(b->end_time() - b->start_time() == Approx(fresh_plan_duration(6.0, 2.0, 3.0, min_snap)).epsilon(0.01));
   CHECK(b->end_time() - b->start_time() < a->end_time() - a->start_time());
 }
+
+TEST_CASE("a fresh plan's samples: an even split of its duration, or EGO's ts shrunk by 1.5 until 0.6 m apart",
+          "[planning][front_end]") {
+  FrontEndParams even;
+  FrontEndParams released = even;
+  released.fresh_sampling = "released";
+  const double ts_nominal = 0.4 / 2.0 * 1.2;
+  const auto max_gap = [](const UniformBspline& s) {
+    double gap = 0.0;
+    const ControlPoints& q = s.control_points();
+    for (int i = 1; i < q.cols(); ++i) gap = std::max(gap, (q.col(i) - q.col(i - 1)).norm());
+    return gap;
+  };
+  // The plans of both samplings.
+  const auto both = [&](const FrontEndRequest& req) {
+    std::optional<UniformBspline> a = EgoFrontEnd(even).initial_trajectory(req);
+    std::optional<UniformBspline> b = EgoFrontEnd(released).initial_trajectory(req);
+    REQUIRE(a);
+    REQUIRE(b);
+    return std::pair<std::optional<UniformBspline>, std::optional<UniformBspline>>(std::move(a), std::move(b));
+  };
+  SECTION("a straight fresh plan at cruise: EGO keeps the nominal ts") {
+    FrontEndRequest req;
+    req.start.v = Vec2(2.0, 0.0);  // never faster than 2 m/s: 0.48 m between samples
+    req.target = Vec2(7.5, 0.0);
+    req.target_vel = Vec2(2.0, 0.0);
+    const auto [a, b] = both(req);
+    const double T = fresh_plan_duration(7.5, 2.0, 3.0, even);
+    CHECK(a->ts() == Approx(T / std::ceil(T / ts_nominal)));
+    CHECK(a->ts() != Approx(ts_nominal));
+    CHECK(b->ts() == Approx(ts_nominal));
+  }
+  SECTION("a random retry far aside: EGO shrinks ts until its samples are close") {
+    FrontEndRequest req;
+    req.target = Vec2(6.0, 0.0);
+    req.via = Vec2(3.0, 6.0);
+    const auto [a, b] = both(req);
+    CHECK(max_gap(*a) > 0.8);
+    const double shrinks = std::log(ts_nominal / b->ts()) / std::log(1.5);
+    CHECK(shrinks >= 1.0 - 1e-9);
+    CHECK(shrinks == Approx(std::round(shrinks)).margin(1e-9));
+    CHECK(max_gap(*b) < 0.7);
+  }
+}
