@@ -9,6 +9,7 @@
 # Markdown table of successes out of 40 per planner and scene;
 # deterministic, so a rerun on the same build prints the same table.
 #   scripts/ego-deviations.sh [JOBS] [PLANNERS]   (PLANNERS: comma list, default ego,ranav)
+#   ROWS=default,occlusion scripts/ego-deviations.sh ...   (only the rows named)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=${1:-$(nproc 2>/dev/null || echo 2)}
@@ -71,6 +72,12 @@ variants=(
   "fov|the released simulator's 120 deg sensor cone||sensor.fov_deg=120"
   "rate|the released simulator's 12 Hz clouds||sensor.rate_hz=12"
   "ideal|the ideal plant||robot.reaction=ideal"
+  "occlusion|the released simulator's cloud, which sees through walls||sensor.occlusion=false"
+  "kept_map|the released map: the 5.5 m box cleared per cloud, marks outside it kept (a 50 m window)|map_ego_box_half_m=5.5 map_window_m=50|"
+  "wait_target|WAIT_TARGET after a trajectory flown to its end (released)|trajectory_end=wait_target|"
+  "corner_cutting|the guide A* cuts corners (released)|guide_corner_cutting=true|"
+  "requeue|the guide A* does not re-queue (released)|guide_requeue=false|"
+  "fresh_sampling|a fresh polynomial sampled every ts, ts shrunk by 1.5 to 0.6 m (released)|fresh_sampling=released|"
 )
 
 IFS=',' read -r -a plist <<< "$planners"
@@ -81,11 +88,12 @@ echo "$header"
 echo "$rule"
 for v in "${variants[@]}"; do
   IFS='|' read -r name what keys sets <<< "$v"
+  [[ -n "${ROWS:-}" && ",$ROWS," != *",$name,"* ]] && continue
   args=()
   for p in "${plist[@]}"; do
     for k in $keys; do
-      # A key a planner does not have (map_ego_box_half_m is ego's) is skipped for it.
-      if [[ "$k" == map_ego_box_half_m=* && "$p" != ego ]]; then continue; fi
+      # The box row measures ego's box alone; kept_map sets it for every planner.
+      if [[ "$name" == box && "$p" != ego ]]; then continue; fi
       args+=(--set "planner.$p.$k")
     done
   done
