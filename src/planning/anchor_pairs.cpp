@@ -16,6 +16,9 @@ void AnchorPairParams::describe(ParamTable& t) {
   t.add("guide_requeue", guide_requeue,
         "the guide A* re-queues an open node reached more cheaply (EGO: false, it keeps its first "
         "place in the open list)");
+  t.add("rebound_runs", rebound_runs,
+        "a rebound's run without a guide path: goes without pairs, or as released is joined to the "
+        "next run (dropped when last) (EGO: released)", {"keep", "released"});
   t.add("guide_failure", guide_failure,
         "when a run of colliding control points has no guide path: keep the other runs' pairs, or "
         "fail the plan (EGO: keep_pairs)", {"keep_pairs", "fail_plan"});
@@ -122,7 +125,7 @@ bool AnchorPairBuilder::build(const ControlPoints& q, const OccupancyGrid& grid,
   if (static_cast<int>(pairs.size()) != n) pairs.assign(n, {});
   int count = 0;
   const bool edges = !only_new && params_.segmentation == "polygon_edges";
-  const auto segs =
+  auto segs =
       edges ? find_edge_segments(q, grid, kBsplineDegree, last_checked(n), 0.5 * grid.resolution(),
                                  open_run)
             : find_collision_segments(q, grid, kBsplineDegree, last_checked(n), open_run);
@@ -134,13 +137,24 @@ bool AnchorPairBuilder::build(const ControlPoints& q, const OccupancyGrid& grid,
       if ((*only_new)[j]) return true;
     return false;
   };
+  const bool join = only_new && params_.rebound_runs == "released";
   bool ok = true;
-  for (const auto& s : segs) {
+  for (size_t i = 0; i < segs.size(); ++i) {
+    const CollisionSegment& s = segs[i];
     if (whole_runs && !holds_new(s)) continue;
-    if (!pairs_for_segment(q, grid, s, pairs, count, whole_runs ? nullptr : only_new,
-                           edges || whole_runs) &&
-        !keep)
-      ok = false;
+    if (pairs_for_segment(q, grid, s, pairs, count, whole_runs ? nullptr : only_new,
+                          edges || whole_runs))
+      continue;
+    if (join) {
+      // EGO: the run may end inside a closed box; the next run's end is outside it.
+      if (i + 1 < segs.size()) {
+        segs[i].out = segs[i + 1].out;
+        segs.erase(segs.begin() + static_cast<std::ptrdiff_t>(i) + 1);
+        --i;
+      }
+      continue;
+    }
+    if (!keep) ok = false;
   }
   if (added) *added = count;
   return ok;

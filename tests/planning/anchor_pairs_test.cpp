@@ -6,6 +6,19 @@
 
 using namespace ranav;
 
+namespace {
+
+/// Blocks a closed ring of wall, radii 0.6 to 1.0 m, around `c`.
+void add_ring(OccupancyGrid& g, const Vec2& c) {
+  for (int y = 0; y < g.height(); ++y)
+    for (int x = 0; x < g.width(); ++x) {
+      const double r = (g.cell_center({x, y}) - c).norm();
+      if (r >= 0.6 && r <= 1.0) g(x, y) = 1;
+    }
+}
+
+}  // namespace
+
 TEST_CASE("anchor pairs put p on the obstacle surface and v towards the guide path",
           "[planning][anchors]") {
   const Vec2 c(5.0, 0.3);
@@ -58,11 +71,7 @@ TEST_CASE("a run without a guide path fails the plan, or keeps the other runs' p
   // A disc at x = 5 that can be passed, and a closed ring around (9, 0): the
   // control points inside the ring are free but no guide path reaches them.
   OccupancyGrid g = test::disc_grid(Vec2(5.0, 0.3), 1.0);
-  for (int y = 0; y < g.height(); ++y)
-    for (int x = 0; x < g.width(); ++x) {
-      const double r = (g.cell_center({x, y}) - Vec2(9.0, 0.0)).norm();
-      if (r >= 0.6 && r <= 1.0) g(x, y) = 1;
-    }
+  add_ring(g, Vec2(9.0, 0.0));
   const UniformBspline s = test::straight_spline(14.0);
   const ControlPoints& q = s.control_points();
   AnchorPairParams ap;
@@ -194,4 +203,31 @@ TEST_CASE("a rebound pairs the new points only, or as released the whole run the
   int added = -1;
   REQUIRE(AnchorPairBuilder(ap).build(q, g, empty, &added, &none));
   CHECK(added == 0);
+}
+
+TEST_CASE("a rebound's run into a closed ring goes without pairs, or as released is joined to the next",
+          "[planning][anchors]") {
+  // A closed ring of wall around (9, 0): the spline enters it through one
+  // wall and leaves through the other, the points inside are free.
+  OccupancyGrid g = test::disc_grid(Vec2(5.0, 0.3), 1.0);
+  g.fill(0);
+  add_ring(g, Vec2(9.0, 0.0));
+  const UniformBspline s = test::straight_spline(14.0);
+  const ControlPoints& q = s.control_points();
+  const auto runs = find_collision_segments(q, g, kBsplineDegree, static_cast<int>(q.cols()) - 4);
+  REQUIRE(runs.size() == 2);  // in through one wall, out through the other
+  const std::vector<char> all_new(q.cols(), 1);
+  int added[2] = {-1, -1};
+  for (const std::string how : {"keep", "released"}) {
+    AnchorPairParams ap;
+    ap.check_fraction = 1.0;
+    ap.new_pairs = "released";
+    ap.rebound_runs = how;
+    AnchorPairs pairs;
+    REQUIRE(AnchorPairBuilder(ap).build(q, g, pairs, &added[how == "released"], &all_new));
+  }
+  // Neither run alone has a guide path (one end is inside the ring); joined,
+  // the run from outside to outside goes round it.
+  CHECK(added[0] == 0);
+  CHECK(added[1] >= runs[1].out - runs[0].in + 1);
 }
