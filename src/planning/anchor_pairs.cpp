@@ -17,8 +17,9 @@ void AnchorPairParams::describe(ParamTable& t) {
         "the guide A* re-queues an open node reached more cheaply (EGO: false, it keeps its first "
         "place in the open list)");
   t.add("rebound_runs", rebound_runs,
-        "a rebound's run without a guide path: goes without pairs, or as released is joined to the "
-        "next run (dropped when last) (EGO: released)", {"keep", "released"});
+        "a run without a guide path: goes without pairs, or as released is joined to the next run; "
+        "the last dropped in a rebound, in a first build or repair no pair added (EGO: released)",
+        {"keep", "released"});
   t.add("guide_failure", guide_failure,
         "when a run of colliding control points has no guide path: keep the other runs' pairs, or "
         "fail the plan (EGO: keep_pairs)", {"keep_pairs", "fail_plan"});
@@ -137,7 +138,10 @@ bool AnchorPairBuilder::build(const ControlPoints& q, const OccupancyGrid& grid,
       if ((*only_new)[j]) return true;
     return false;
   };
-  const bool join = only_new && params_.rebound_runs == "released";
+  const bool join = params_.rebound_runs == "released";
+  // EGO's first build and repair search every run before pairing any: a
+  // last run without a guide path leaves the pairs as they were.
+  const AnchorPairs before = join && !only_new ? pairs : AnchorPairs();
   bool ok = true;
   for (size_t i = 0; i < segs.size(); ++i) {
     const CollisionSegment& s = segs[i];
@@ -151,6 +155,9 @@ bool AnchorPairBuilder::build(const ControlPoints& q, const OccupancyGrid& grid,
         segs[i].out = segs[i + 1].out;
         segs.erase(segs.begin() + static_cast<std::ptrdiff_t>(i) + 1);
         --i;
+      } else if (!only_new) {
+        pairs = before;
+        count = 0;
       }
       continue;
     }

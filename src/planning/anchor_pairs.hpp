@@ -23,10 +23,12 @@ struct AnchorPairParams {
   // re-queue of an open node reached more cheaply (AStarParams).
   bool guide_corner_cutting = false;
   bool guide_requeue = true;
-  // A rebound's run without a guide path: "keep", it goes without pairs
+  // A run without a guide path: "keep", it goes without pairs
   // (guide_failure decides whether the plan fails); "released", EGO's
-  // check_collision_and_rebound: it is joined to the next run and the
-  // joined run searched again, or dropped when it is the last.
+  // initControlPoints and check_collision_and_rebound (read at 03415f5): it
+  // is joined to the next run and the joined run searched again; the last
+  // run is dropped in a rebound, and in a first build or a repair it ends
+  // the build with no pair added (guide_failure then has no effect).
   std::string rebound_runs = "keep";
   // When no guide path is found for a run: "keep_pairs" keeps the pairs of
   // the other runs and goes on (EGO), "fail_plan" fails the plan.

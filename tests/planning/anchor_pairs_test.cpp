@@ -17,6 +17,14 @@ void add_ring(OccupancyGrid& g, const Vec2& c) {
     }
 }
 
+/// A passable disc at x = 5 and a closed ring around (9, 0), whose inside
+/// is free but no guide path reaches.
+OccupancyGrid disc_and_ring() {
+  OccupancyGrid g = test::disc_grid(Vec2(5.0, 0.3), 1.0);
+  add_ring(g, Vec2(9.0, 0.0));
+  return g;
+}
+
 }  // namespace
 
 TEST_CASE("anchor pairs put p on the obstacle surface and v towards the guide path",
@@ -68,10 +76,7 @@ TEST_CASE("collision segments are bounded by free control points", "[planning][a
 
 TEST_CASE("a run without a guide path fails the plan, or keeps the other runs' pairs as released",
           "[planning][anchors]") {
-  // A disc at x = 5 that can be passed, and a closed ring around (9, 0): the
-  // control points inside the ring are free but no guide path reaches them.
-  OccupancyGrid g = test::disc_grid(Vec2(5.0, 0.3), 1.0);
-  add_ring(g, Vec2(9.0, 0.0));
+  const OccupancyGrid g = disc_and_ring();
   const UniformBspline s = test::straight_spline(14.0);
   const ControlPoints& q = s.control_points();
   AnchorPairParams ap;
@@ -230,4 +235,26 @@ TEST_CASE("a rebound's run into a closed ring goes without pairs, or as released
   // the run from outside to outside goes round it.
   CHECK(added[0] == 0);
   CHECK(added[1] >= runs[1].out - runs[0].in + 1);
+}
+
+TEST_CASE("EGO's last run without a guide path: dropped in a rebound, no pair at all in a first build",
+          "[planning][anchors]") {
+  const OccupancyGrid g = disc_and_ring();  // the spline ends inside the ring
+  const UniformBspline s = test::straight_spline(9.0);
+  const ControlPoints& q = s.control_points();
+  REQUIRE(find_collision_segments(q, g, kBsplineDegree, static_cast<int>(q.cols()) - 4).size() == 2);
+  const std::vector<char> all_new(q.cols(), 1);
+  const auto built = [&](const std::string& how, const std::vector<char>* only_new) {
+    AnchorPairParams ap;
+    ap.check_fraction = 1.0;
+    ap.rebound_runs = how;
+    ap.segmentation = "control_points";  // the two runs above in the first build too
+    AnchorPairs pairs;
+    int added = -1;
+    REQUIRE(AnchorPairBuilder(ap).build(q, g, pairs, &added, only_new));
+    return added;
+  };
+  CHECK(built("keep", nullptr) > 0);       // the disc's run keeps its pairs
+  CHECK(built("released", nullptr) == 0);  // EGO's initControlPoints returns before pairing
+  CHECK(built("released", &all_new) > 0);  // its rebound drops the last run only
 }
