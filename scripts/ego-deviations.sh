@@ -78,6 +78,7 @@ variants=(
   "corner_cutting|the guide A* cuts corners (released)|guide_corner_cutting=true|"
   "requeue|the guide A* does not re-queue (released)|guide_requeue=false|"
   "fresh_sampling|a fresh polynomial sampled every ts, ts shrunk by 1.5 to 0.6 m (released)|fresh_sampling=released|"
+  "rebound_runs|a run without a guide path joined to the next, the last dropped (released)|rebound_runs=released|"
 )
 
 IFS=',' read -r -a plist <<< "$planners"
