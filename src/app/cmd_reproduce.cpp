@@ -86,7 +86,9 @@ std::vector<std::string> ego_reimplementation_sets() {
         "local_target=line", "emergency_stop=brake", "replan_in=same_call", "pin_start=true",
         "short_plan_duration=trapezoid", "replan_path=straight", "lbfgs_max_linesearch=20",
         "post_check=examined", "solver_error=keep_best", "new_pairs=new_points",
-        "random_retry_path=two_quintics", "safety_sample_step_s=0", "failure_count=every_failure"})
+        "random_retry_path=two_quintics", "safety_sample_step_s=0", "failure_count=every_failure",
+        "lbfgs_line_search=nocedal_wright", "rebound_stop=at_evaluation", "guide_corner_cutting=false",
+        "rebound_runs=keep"})
     sets.push_back(std::string("planner.ego.") + s);
   return sets;
 }

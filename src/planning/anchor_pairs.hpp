@@ -21,7 +21,7 @@ struct AnchorPairParams {
   int guide_max_expansions = 20000;   // expansion cap of one guide A* (replaces EGO's wall-clock limit)
   // The guide A* as released: diagonal steps that cut corners, and no
   // re-queue of an open node reached more cheaply (AStarParams).
-  bool guide_corner_cutting = false;
+  bool guide_corner_cutting = true;
   bool guide_requeue = true;
   // A run without a guide path: "keep", it goes without pairs
   // (guide_failure decides whether the plan fails); "released", EGO's
@@ -29,7 +29,7 @@ struct AnchorPairParams {
   // is joined to the next run and the joined run searched again; the last
   // run is dropped in a rebound, and in a first build or a repair it ends
   // the build with no pair added (guide_failure then has no effect).
-  std::string rebound_runs = "keep";
+  std::string rebound_runs = "released";
   // When no guide path is found for a run: "keep_pairs" keeps the pairs of
   // the other runs and goes on (EGO), "fail_plan" fails the plan.
   std::string guide_failure = "keep_pairs";

@@ -61,7 +61,7 @@ struct ReboundParams {
   // that finds it; "next_trial", before the next line-search trial, as EGO's
   // progress callback does, so a solve the line search and the stopping test
   // end at that very point ends converged, with the new pairs unused.
-  std::string rebound_stop = "at_evaluation";
+  std::string rebound_stop = "next_trial";
   // Anchor-pair memory (our addition, not in the released EGO): a replan
   // starts from the previous trajectory, which no longer collides, so it
   // gets no pairs and smoothing erodes the clearance plan after plan. With

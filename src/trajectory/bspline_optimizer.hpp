@@ -43,7 +43,7 @@ struct BsplineOptimizerParams {
   // "nocedal_wright": LBFGS++'s bracketing-and-zoom search; "more_thuente":
   // released EGO's (its liblbfgs') Moré-Thuente search; "more_thuente_paper":
   // the same with the paper's third-case bound (LbfgsLineSearch).
-  std::string lbfgs_line_search = "nocedal_wright";
+  std::string lbfgs_line_search = "more_thuente";
   double lbfgs_ftol = 1e-4;
   double lbfgs_wolfe = 0.9;
   int max_restarts = 20;                  // EGO's rebound cap

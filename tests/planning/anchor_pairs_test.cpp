@@ -74,13 +74,14 @@ TEST_CASE("collision segments are bounded by free control points", "[planning][a
   for (int j = segs[0].in + 1; j < segs[0].out; ++j) CHECK(is_blocked(g, q.col(j)));
 }
 
-TEST_CASE("a run without a guide path fails the plan, or keeps the other runs' pairs as released",
+TEST_CASE("with rebound_runs=keep a run without a guide path fails the plan, or goes without pairs beside the others",
           "[planning][anchors]") {
   const OccupancyGrid g = disc_and_ring();
   const UniformBspline s = test::straight_spline(14.0);
   const ControlPoints& q = s.control_points();
   AnchorPairParams ap;
   ap.check_fraction = 1.0;
+  ap.rebound_runs = "keep";  // the rule guide_failure acts under
   ap.guide_failure = "fail_plan";
   AnchorPairs pairs;
   CHECK_FALSE(AnchorPairBuilder(ap).build(q, g, pairs));
@@ -110,6 +111,7 @@ TEST_CASE("released EGO's guide A* cuts the corners of a wall of diagonal cells"
     AnchorPairParams ap;
     ap.check_fraction = 1.0;
     ap.guide_corner_cutting = cut;
+    ap.rebound_runs = "keep";  // a run without a guide path goes without pairs
     AnchorPairs pairs;
     REQUIRE(AnchorPairBuilder(ap).build(q, g, pairs));
     for (int i = 0; i < q.cols(); ++i) with_pairs[cut] += pairs[i].empty() ? 0 : 1;

@@ -142,11 +142,14 @@ TEST_CASE("mapping and perception are timed apart from planning, and the split c
 
 TEST_CASE("a trial whose planner never produces a trajectory is a failure naming the planner's last reason", "[sim][trial]") {
   // The robot starts in a closed 6 m room and the goal is outside: no guide
-  // path leads out, so every plan of ranav-rastar collides.
+  // path leads out, so every plan of ranav-rastar collides (with released
+  // EGO's rule for runs without a guide path the plan goes on without pairs
+  // instead, so the former rule is set).
   Scenario s = wall_ahead("closed_room", 3.0, 3.2, Vec2(12, 0));
   s.obstacles.push_back(box("wall_w", SemanticClass::Wall, Vec2(-3, 0), Vec2(0.2, 3.2)));
   s.obstacles.push_back(box("wall_n", SemanticClass::Wall, Vec2(0, 3), Vec2(3.2, 0.2)));
   s.obstacles.push_back(box("wall_s", SemanticClass::Wall, Vec2(0, -3), Vec2(3.2, 0.2)));
+  s.planner["ranav-rastar"]["rebound_runs"] = "keep";
   const TrialRecord r = run_trial(s, "ranav-rastar", 0, TrialOptions{});
   CHECK(r.outcome == Outcome::Failure);
   CHECK_THAT(r.message, Catch::StartsWith("planner produced no trajectory in 3") &&

@@ -36,7 +36,11 @@ nlohmann::json former_back_end() {
           {"replan_in", "same_call"},
           {"pin_start", true},
           {"short_plan_duration", "trapezoid"},
-          {"replan_path", "straight"}};
+          {"replan_path", "straight"},
+          {"lbfgs_line_search", "nocedal_wright"},
+          {"rebound_stop", "at_evaluation"},
+          {"guide_corner_cutting", false},
+          {"rebound_runs", "keep"}};
 }
 
 }  // namespace
