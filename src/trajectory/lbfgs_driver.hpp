@@ -1,6 +1,7 @@
 // A guarded L-BFGS run on LBFGS++ 0.1.0 (shared/notes/libraries.md): a strong
-// Wolfe line search (Nocedal-Wright or Moré-Thuente), the library's exceptions caught, the best point seen
-// kept, and an early stop requested from inside the objective.
+// Wolfe line search (Nocedal-Wright or Moré-Thuente), the library's
+// exceptions caught, the best point seen kept, and an early stop requested
+// from inside the objective.
 #pragma once
 #include <Eigen/Core>
 #include <functional>
