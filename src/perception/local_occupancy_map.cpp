@@ -97,15 +97,13 @@ void LocalOccupancyMap::integrate_accumulate(const Scan& scan) {
     // A ray without a hit also clears its last cell.
     if (!ray.hit && logodds_.in_bounds(walk.x(), walk.y())) add_logodds(walk.x(), walk.y(), params_.l_miss);
   }
-  for (const ScanRay& ray : scan.rays) {
-    if (!ray.hit) continue;
-    const Cell c = logodds_.world_to_cell(ray.point);
-    if (logodds_.in_bounds(c)) add_logodds(c.x, c.y, params_.l_hit);
-  }
-  for (const Vec2& p : scan.hidden) {
+  const auto hit = [&](const Vec2& p) {
     const Cell c = logodds_.world_to_cell(p);
     if (logodds_.in_bounds(c)) add_logodds(c.x, c.y, params_.l_hit);
-  }
+  };
+  for (const ScanRay& ray : scan.rays)
+    if (ray.hit) hit(ray.point);
+  for (const Vec2& p : scan.hidden) hit(p);
 }
 
 void LocalOccupancyMap::integrate_ego(const Scan& scan) {

@@ -19,8 +19,9 @@ namespace ranav {
 struct AnchorPairParams {
   double check_fraction = 2.0 / 3.0;  // fraction of the control polygon examined (EGO: the nearest 2/3)
   int guide_max_expansions = 20000;   // expansion cap of one guide A* (replaces EGO's wall-clock limit)
-  // The guide A* as released: diagonal steps that cut corners, and no
-  // re-queue of an open node reached more cheaply (AStarParams).
+  // The guide A* (AStarParams): diagonal steps that cut corners (released
+  // EGO: true, the default), and the re-queue of an open node reached more
+  // cheaply (released EGO: false; the default keeps the correct A*).
   bool guide_corner_cutting = true;
   bool guide_requeue = true;
   // A run without a guide path: "keep", it goes without pairs
