@@ -10,6 +10,8 @@
 # deterministic, so a rerun on the same build prints the same table.
 #   scripts/ego-deviations.sh [JOBS] [PLANNERS]   (PLANNERS: comma list, default ego,ranav)
 #   ROWS=default,occlusion scripts/ego-deviations.sh ...   (only the rows named)
+# A key's "{bounds}" is each scene's bounds ("xmin,ymin,xmax,ymax"): such a
+# row flies the scenes one at a time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=${1:-$(nproc 2>/dev/null || echo 2)}
@@ -79,7 +81,15 @@ variants=(
   "wait_target|WAIT_TARGET after a trajectory flown to its end (released)|trajectory_end=wait_target|"
   "requeue|the guide A* does not re-queue (released)|guide_requeue=false|"
   "fresh_sampling|a fresh polynomial sampled every ts, ts shrunk by 1.5 to 0.6 m (released)|fresh_sampling=released|"
+  "run_ends|the ends of runs sharing a free point moved apart, the rebound's scan resuming two points on (released)|run_ends=released|"
+  "pair_copies|points without a crossing copy along EGO's chain, its one-edge corner case (released)|pair_copies=released|"
+  "examined_end|the last examined point N - 3 - (N - 6) / 3 (released)|examined_end=released|"
+  "map_bounds|a fixed map, outside it occupied, at each scene's bounds (released)|map_bounds={bounds}|"
 )
+scenes=(scenarios/scene1_urban.json scenarios/scene2_outdoor.json)
+bounds_of() {
+  python3 -c 'import json,sys; b=json.load(open(sys.argv[1]))["bounds"]; print(",".join(f"{v:g}" for v in b["min"]+b["max"]))' "$1"
+}
 
 IFS=',' read -r -a plist <<< "$planners"
 header="| what changes from the default | \`--set\` (per planner) |"
@@ -90,29 +100,37 @@ echo "$rule"
 for v in "${variants[@]}"; do
   IFS='|' read -r name what keys sets <<< "$v"
   [[ -n "${ROWS:-}" && ",$ROWS," != *",$name,"* ]] && continue
-  args=()
-  for p in "${plist[@]}"; do
-    for k in $keys; do
-      # The box row measures ego's box alone; kept_map sets it for every planner.
-      if [[ "$name" == box && "$p" != ego ]]; then continue; fi
-      args+=(--set "planner.$p.$k")
+  groups=("$(IFS=,; echo "${scenes[*]}")")
+  [[ "$keys" == *"{bounds}"* ]] && groups=("${scenes[@]}")
+  records=()
+  for g in "${groups[@]}"; do
+    args=()
+    for p in "${plist[@]}"; do
+      for k in $keys; do
+        # The box row measures ego's box alone; kept_map sets it for every planner.
+        if [[ "$name" == box && "$p" != ego ]]; then continue; fi
+        [[ "$k" == *"{bounds}"* ]] && k=${k//\{bounds\}/$(bounds_of "$g")}
+        args+=(--set "planner.$p.$k")
+      done
     done
+    for s in $sets; do args+=(--set "$s"); done
+    dir="$out/$name-${#records[@]}"
+    build/ranav bench --scenarios "$g" --planners "$planners" --trials 40 --jobs "$jobs" "${args[@]}" \
+      --out "$dir" > "$dir.log" 2>&1 || { cat "$dir.log"; exit 1; }
+    records+=("$dir/trials.jsonl")
   done
-  for s in $sets; do args+=(--set "$s"); done
-  build/ranav bench --scenarios scenarios/scene1_urban.json,scenarios/scene2_outdoor.json \
-    --planners "$planners" --trials 40 --jobs "$jobs" "${args[@]}" --out "$out/$name" \
-    > "$out/$name.log" 2>&1 || { cat "$out/$name.log"; exit 1; }
-  counts=$(python3 - "$out/$name/trials.jsonl" "$planners" <<'PY'
+  counts=$(python3 - "$planners" "${records[@]}" <<'PY'
 import json, sys
 ok = {}
-for line in open(sys.argv[1]):
-    r = json.loads(line)
-    k = (r["planner"], r["scenario"])
-    ok.setdefault(k, [0, 0])
-    ok[k][0] += r["outcome"] == "success"
-    ok[k][1] += 1
+for path in sys.argv[2:]:
+    for line in open(path):
+        r = json.loads(line)
+        k = (r["planner"], r["scenario"])
+        ok.setdefault(k, [0, 0])
+        ok[k][0] += r["outcome"] == "success"
+        ok[k][1] += 1
 cells = []
-for p in sys.argv[2].split(","):
+for p in sys.argv[1].split(","):
     for s in ("scene1_urban", "scene2_outdoor"):
         cells.append(f"{ok[(p, s)][0]}/{ok[(p, s)][1]}")
 print(" | ".join(cells))

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include "common/cell_walk.hpp"
 #include "common/error.hpp"
@@ -21,7 +22,33 @@ void OccupancyParams::describe(ParamTable& t) {
   t.add("map_l_min", l_min, "log-odds lower clamp", -50, 0);
   t.add("map_l_max", l_max, "log-odds upper clamp", 0, 50);
   t.add("map_l_occupied", l_occupied, "log-odds above which a cell is occupied", -50, 50);
+  t.add("map_bounds", bounds,
+        "xmin,ymin,xmax,ymax: a fixed map's edge, outside which the map is occupied (released EGO: "
+        "its fixed map); empty: none");
 }
+
+namespace {
+
+/// Reads "xmin,ymin,xmax,ymax" with min < max; throws InputError naming the text.
+void parse_bounds(const std::string& text, Vec2& lo, Vec2& hi) {
+  double v[4];
+  size_t pos = 0;
+  for (int i = 0; i < 4; ++i) {
+    const size_t end = i < 3 ? text.find(',', pos) : text.size();
+    const std::string part = end == std::string::npos ? "" : text.substr(pos, end - pos);
+    char* stop = nullptr;
+    v[i] = part.empty() ? std::nan("") : std::strtod(part.c_str(), &stop);
+    if (part.empty() || *stop != '\0' || !std::isfinite(v[i]))
+      throw InputError("occupancy map: map_bounds must be 'xmin,ymin,xmax,ymax', not '" + text + "'");
+    pos = end + 1;
+  }
+  lo = Vec2(v[0], v[1]);
+  hi = Vec2(v[2], v[3]);
+  if (!(lo.x() < hi.x() && lo.y() < hi.y()))
+    throw InputError("occupancy map: map_bounds '" + text + "' needs xmin < xmax and ymin < ymax");
+}
+
+}  // namespace
 
 LocalOccupancyMap::LocalOccupancyMap(const OccupancyParams& params) : params_(params) {
   if (params_.mode != "accumulate" && params_.mode != "ego")
@@ -29,6 +56,8 @@ LocalOccupancyMap::LocalOccupancyMap(const OccupancyParams& params) : params_(pa
   if (!(params_.resolution > 0) || !(params_.window_m >= params_.resolution))
     throw InputError("occupancy map: resolution and window_m must be positive, window >= resolution");
   ego_ = params_.mode == "ego";
+  bounded_ = !params_.bounds.empty();
+  if (bounded_) parse_bounds(params_.bounds, bounds_lo_, bounds_hi_);
   const double side = std::round(params_.window_m / params_.resolution);
   check_limit(side * side, kMaxGridCells,
               "occupancy map: map_window_m / map_resolution = " + std::to_string(static_cast<long long>(side)) +
@@ -141,6 +170,32 @@ void LocalOccupancyMap::rebuild_inflation() {
                   kOccupied);
       }
     }
+  if (bounded_) block_outside_bounds();
+}
+
+void LocalOccupancyMap::block_outside_bounds() {
+  // A cell is outside when its centre is; EGO's fixed map is not inflated at its edge.
+  const double res = params_.resolution;
+  const Vec2 o = inflated_.origin();
+  const double n = cells_;
+  const auto first_inside = [&](double lo, double origin) {
+    return static_cast<int>(std::clamp(std::ceil((lo - origin) / res - 0.5), 0.0, n));
+  };
+  const auto last_inside = [&](double hi, double origin) {
+    return static_cast<int>(std::clamp(std::floor((hi - origin) / res - 0.5), -1.0, n - 1));
+  };
+  const int x0 = first_inside(bounds_lo_.x(), o.x()), x1 = last_inside(bounds_hi_.x(), o.x());
+  const int y0 = first_inside(bounds_lo_.y(), o.y()), y1 = last_inside(bounds_hi_.y(), o.y());
+  uint8_t* out = inflated_.data().data();
+  for (int y = 0; y < cells_; ++y) {
+    uint8_t* row = out + static_cast<size_t>(y) * cells_;
+    if (y < y0 || y > y1 || x0 > x1) {
+      std::fill(row, row + cells_, kOccupied);
+      continue;
+    }
+    std::fill(row, row + x0, kOccupied);
+    std::fill(row + x1 + 1, row + cells_, kOccupied);
+  }
 }
 
 void LocalOccupancyMap::update(const Scan& scan) {

@@ -14,7 +14,8 @@
 //    unknown counts as free.
 // In both, the points a sensor without occlusion reports behind the beams'
 // first hits (Scan::hidden) are hits too.
-// Queries and the exported grid see obstacles inflated by `inflation_m`.
+// Queries and the exported grid see obstacles inflated by `inflation_m`, and
+// the cells outside `bounds` (when given) as occupied.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -37,6 +38,10 @@ struct OccupancyParams {
   double l_min = -2.0;              // clamp
   double l_max = 3.5;               // clamp
   double l_occupied = 0.5;          // a cell is occupied above this log-odds
+  // "xmin,ymin,xmax,ymax": a fixed map's edge, outside which every cell of
+  // the window counts as occupied (released EGO's fixed map, sized per
+  // application); empty: none.
+  std::string bounds;
   void describe(ParamTable& t);
 };
 
@@ -67,6 +72,7 @@ class LocalOccupancyMap {
   void integrate_accumulate(const Scan& scan);
   void integrate_ego(const Scan& scan);
   void rebuild_inflation();
+  void block_outside_bounds();
   void add_logodds(int x, int y, double delta);
 
   OccupancyParams params_;
@@ -82,6 +88,8 @@ class LocalOccupancyMap {
     int half;  // the row's cells run from -half to +half
   };
   std::vector<DiskRow> disk_rows_;  // inflation stencil, row by row
+  bool bounded_ = false;            // params_.bounds given
+  Vec2 bounds_lo_, bounds_hi_;
 };
 
 }  // namespace ranav

@@ -30,11 +30,22 @@ void AnchorPairParams::describe(ParamTable& t) {
   t.add("segmentation", segmentation,
         "how a plan's first build finds colliding runs: on the control polygon's edges (EGO) or at "
         "the control points", {"polygon_edges", "control_points"});
+  t.add("run_ends", run_ends,
+        "a free point ending one run and starting the next: paired by both, or as released by "
+        "neither, and the rebound's scan resumes two points after a run (EGO: released)",
+        {"shared", "released"});
+  t.add("pair_copies", pair_copies,
+        "a run's points without a crossing of their own copy the nearest pair, or as released "
+        "EGO's chain from the run's last crossing (and its one-edge corner case) (EGO: released)",
+        {"nearest", "released"});
+  t.add("examined_end", examined_end,
+        "the last examined control point of N: floor(N check_fraction), or as released "
+        "N - 3 - (N - 6) / 3 (EGO: released)", {"fraction", "released"});
 }
 
 std::vector<CollisionSegment> find_collision_segments(const ControlPoints& q,
                                                       const OccupancyGrid& grid, int first,
-                                                      int last, bool* open_run) {
+                                                      int last, bool* open_run, int resume) {
   std::vector<CollisionSegment> segs;
   const int n = static_cast<int>(q.cols());
   int i = first;
@@ -53,7 +64,7 @@ std::vector<CollisionSegment> find_collision_segments(const ControlPoints& q,
     }
     s.out = j;
     segs.push_back(s);
-    i = j + 1;
+    i = j + resume;
   }
   return segs;
 }
@@ -116,6 +127,8 @@ AnchorPairBuilder::AnchorPairBuilder(AnchorPairParams params) : params_(params) 
 
 int AnchorPairBuilder::last_checked(int n) const {
   const int last_free = n - 1 - kBsplineDegree;
+  if (params_.examined_end == "released")  // EGO's i_end, its 2/3 in integers
+    return std::min(last_free, n - kBsplineDegree - (n - 2 * kBsplineDegree) / 3);
   return std::min(last_free, static_cast<int>(std::floor(n * params_.check_fraction)));
 }
 
@@ -124,31 +137,34 @@ bool AnchorPairBuilder::build(const ControlPoints& q, const OccupancyGrid& grid,
                               bool* open_run) {
   const int n = static_cast<int>(q.cols());
   if (static_cast<int>(pairs.size()) != n) pairs.assign(n, {});
-  int count = 0;
+  if (added) *added = 0;
   const bool edges = !only_new && params_.segmentation == "polygon_edges";
-  auto segs =
-      edges ? find_edge_segments(q, grid, kBsplineDegree, last_checked(n), 0.5 * grid.resolution(),
-                                 open_run)
-            : find_collision_segments(q, grid, kBsplineDegree, last_checked(n), open_run);
+  const bool apart = params_.run_ends == "released";
+  auto segs = edges ? find_edge_segments(q, grid, kBsplineDegree, last_checked(n),
+                                         0.5 * grid.resolution(), open_run)
+                    : find_collision_segments(q, grid, kBsplineDegree, last_checked(n), open_run,
+                                              apart && only_new ? 2 : 1);
   const bool keep = params_.guide_failure == "keep_pairs";
   // Released EGO's rebound: a run with a new point is paired whole, as an edge run is.
   const bool whole_runs = only_new && params_.new_pairs == "released";
+  const bool released = edges || whole_runs;
   const auto holds_new = [&](const CollisionSegment& s) {
     for (int j = s.in + 1; j < s.out; ++j)
       if ((*only_new)[j]) return true;
     return false;
   };
   const bool join = params_.rebound_runs == "released";
-  // EGO's first build and repair search every run before pairing any: a
-  // last run without a guide path leaves the pairs as they were.
-  const AnchorPairs before = join && !only_new ? pairs : AnchorPairs();
+  // As EGO, every run's guide path is searched before any run is paired.
+  std::vector<GuidedRun> runs;
   bool ok = true;
   for (size_t i = 0; i < segs.size(); ++i) {
-    const CollisionSegment& s = segs[i];
-    if (whole_runs && !holds_new(s)) continue;
-    if (pairs_for_segment(q, grid, s, pairs, count, whole_runs ? nullptr : only_new,
-                          edges || whole_runs))
+    if (whole_runs && !holds_new(segs[i])) continue;
+    GuidedRun run;
+    run.seg = segs[i];
+    if (guide_path(q, grid, run.seg, run.path)) {
+      runs.push_back(std::move(run));
       continue;
+    }
     if (join) {
       // EGO: the run may end inside a closed box; the next run's end is outside it.
       if (i + 1 < segs.size()) {
@@ -156,13 +172,36 @@ bool AnchorPairBuilder::build(const ControlPoints& q, const OccupancyGrid& grid,
         segs.erase(segs.begin() + static_cast<std::ptrdiff_t>(i) + 1);
         --i;
       } else if (!only_new) {
-        pairs = before;
-        count = 0;
+        return true;  // EGO's first build and repair return before pairing any run
       }
       continue;
     }
     if (!keep) ok = false;
   }
+  for (GuidedRun& r : runs) {
+    r.inner_lo = r.seg.in + 1;
+    r.inner_hi = r.seg.out - 1;
+    r.lo = released ? r.seg.in : r.inner_lo;
+    r.hi = released ? r.seg.out : r.inner_hi;
+  }
+  if (apart && released) {
+    for (size_t i = 1; i < runs.size(); ++i) {
+      GuidedRun& a = runs[i - 1];
+      GuidedRun& b = runs[i];
+      if (a.hi < b.lo) continue;
+      // EGO's rounding: a shared point p gives a.hi = p - 1 and b.lo = p + 1.
+      const double middle = 0.5 * (a.hi + b.lo);
+      a.hi = static_cast<int>(middle - 0.1);
+      b.lo = static_cast<int>(middle + 1.1);
+      if (whole_runs) {  // the rebound's crossings keep within the moved ends
+        a.inner_hi = a.hi - 1;
+        b.inner_lo = b.lo + 1;
+      }
+    }
+  }
+  int count = 0;
+  for (const GuidedRun& r : runs)
+    pair_run(q, grid, r, pairs, count, whole_runs ? nullptr : only_new, released);
   if (added) *added = count;
   return ok;
 }
@@ -224,60 +263,94 @@ bool intersect_middle_first(const std::vector<Vec2>& path, const Vec2& qj, const
   }
 }
 
+/// EGO's copies for a run's points without a pair of their own (its step 3):
+/// after the last point with its own pair each copies its left neighbour's
+/// (so that one's), before it each copies its right neighbour's.
+void copy_along_chain(int in, int lo, int hi, const std::vector<char>& got, AnchorPairs& pairs,
+                      int& added) {
+  int last = -1;
+  for (int j = in; j < in + static_cast<int>(got.size()); ++j)
+    if (got[j - in]) last = j;
+  if (last < 0) return;
+  for (int j = last + 1; j <= hi; ++j) {
+    pairs[j].push_back(pairs[j - 1].back());
+    ++added;
+  }
+  for (int j = last - 1; j >= lo; --j) {
+    if (got[j - in]) continue;
+    pairs[j].push_back(pairs[j + 1].back());
+    ++added;
+  }
+}
+
 }  // namespace
 
-bool AnchorPairBuilder::pairs_for_segment(const ControlPoints& q, const OccupancyGrid& grid,
-                                          const CollisionSegment& seg, AnchorPairs& pairs,
-                                          int& added, const std::vector<char>* only_new,
-                                          bool released) {
+bool AnchorPairBuilder::guide_path(const ControlPoints& q, const OccupancyGrid& grid,
+                                   const CollisionSegment& seg, std::vector<Vec2>& path) {
   const Cell start = grid.world_to_cell(q.col(seg.in));
   const Cell goal = grid.world_to_cell(q.col(seg.out));
   if (!grid.in_bounds(start) || !grid.in_bounds(goal)) return false;
   const GridPath gp = search_.search(grid, start, goal, CellRule::Occupancy);
   if (gp.status != SearchStatus::Found) return false;
-  std::vector<Vec2> path;
   path.reserve(gp.cells.size());
   for (const Cell& c : gp.cells) path.push_back(grid.cell_center(c));
+  return true;
+}
 
+void AnchorPairBuilder::pair_run(const ControlPoints& q, const OccupancyGrid& grid,
+                                 const GuidedRun& run, AnchorPairs& pairs, int& added,
+                                 const std::vector<char>* only_new, bool released) const {
+  const CollisionSegment& seg = run.seg;
+  const std::vector<Vec2>& path = run.path;
+  const bool chain = released && params_.pair_copies == "released";
   std::vector<char> got(seg.out - seg.in + 1, 0);
   const auto wanted = [&](int j) { return !only_new || (*only_new)[j]; };
-  const auto add = [&](int j, const Vec2& hit) {
-    const std::optional<AnchorPair> ap = pair_towards(grid, q.col(j), hit);
-    if (!ap) return;
-    pairs[j].push_back(*ap);
+  const auto add = [&](int j, const AnchorPair& ap) {
+    pairs[j].push_back(ap);
     got[j - seg.in] = 1;
     ++added;
   };
+  const auto add_towards = [&](int j, const Vec2& hit) {
+    if (const std::optional<AnchorPair> ap = pair_towards(grid, q.col(j), hit)) add(j, *ap);
+  };
   // Each point inside the run meets the guide path in its normal plane.
-  for (int j = seg.in + 1; j < seg.out; ++j) {
+  for (int j = run.inner_lo; j <= run.inner_hi; ++j) {
     const Vec2 tangent = q.col(j + 1) - q.col(j - 1);
     Vec2 hit;
     if (!wanted(j) || tangent.norm() < 1e-9) continue;
     if (released ? intersect_middle_first(path, q.col(j), tangent, hit)
-              : intersect_normal_plane(path, q.col(j), tangent, hit))
-      add(j, hit);
+                 : intersect_normal_plane(path, q.col(j), tangent, hit))
+      add_towards(j, hit);
   }
-  // EGO's corner case: a run of one edge has no point inside; both its ends
-  // take the crossing of the plane through the edge's middle.
+  // EGO's corner case: a run of one edge has no point inside; its ends take
+  // the crossing of the plane through the edge's middle (released: the first
+  // end is its own p, facing that crossing, and the second copies it below).
   if (released && seg.out - seg.in == 1) {
     const Vec2 mid = 0.5 * (q.col(seg.in) + q.col(seg.out));
     const Vec2 tangent = q.col(seg.out) - q.col(seg.in);
     Vec2 hit;
-    if (tangent.norm() >= 1e-9 && intersect_middle_first(path, mid, tangent, hit))
-      for (int j : {seg.in, seg.out})
-        if (wanted(j)) add(j, hit);
+    if (tangent.norm() >= 1e-9 && intersect_middle_first(path, mid, tangent, hit)) {
+      if (!chain) {
+        for (int j : {seg.in, seg.out})
+          if (wanted(j) && j >= run.lo && j <= run.hi) add_towards(j, hit);
+      } else if ((hit - mid).norm() > 0.01) {
+        add(seg.in, AnchorPair{q.col(seg.in), (hit - mid).normalized()});
+      }
+    }
+  }
+  if (chain) {
+    copy_along_chain(seg.in, run.lo, run.hi, got, pairs, added);
+    return;
   }
   // A released run's ends are paired too (EGO), by copies like the points
   // without an intersection of their own: the nearest neighbour's pair.
-  const int lo = released ? seg.in : seg.in + 1;
-  const int hi = released ? seg.out : seg.out - 1;
-  for (int j = lo; j <= hi; ++j) {
+  for (int j = run.lo; j <= run.hi; ++j) {
     if (got[j - seg.in] || !wanted(j)) continue;
-    for (int d = 1; d <= hi - lo; ++d) {
+    for (int d = 1; d <= run.hi - run.lo; ++d) {
       const int cand[2] = {j - d, j + d};
       bool done = false;
       for (int c : cand) {
-        if (c >= lo && c <= hi && got[c - seg.in]) {
+        if (c >= run.lo && c <= run.hi && got[c - seg.in]) {
           pairs[j].push_back(pairs[c].back());
           ++added;
           done = true;
@@ -287,7 +360,6 @@ bool AnchorPairBuilder::pairs_for_segment(const ControlPoints& q, const Occupanc
       if (done) break;
     }
   }
-  return true;
 }
 
 }  // namespace ranav

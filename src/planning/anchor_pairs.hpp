@@ -49,6 +49,24 @@ struct AnchorPairParams {
   // the guide path middle-first, and the repair builds anew as the first
   // build does (segmentation), on top of the pairs already there.
   std::string new_pairs = "released";
+  // Where two released runs meet (a free point ending one and starting the
+  // next): "shared", both pair it, and the rebound's scan goes on at the
+  // point after a run; "released", EGO (03415f5): the two ends move apart
+  // around their middle, so neither pairs it (the guide searches keep the
+  // original ends), and the rebound's scan resumes two points after a run's
+  // free end, so a one-point run right behind it is missed.
+  std::string run_ends = "shared";
+  // The pairs of a released run's points without a crossing of their own
+  // (its ends, a point whose normal misses the guide path): "nearest", the
+  // nearest paired point's; "released", EGO's chain (the points after the
+  // run's last crossing copy that one's, those before it the next pair to
+  // their right), and a run of one edge pairs its first end with itself,
+  // towards the crossing, the second end copying it.
+  std::string pair_copies = "nearest";
+  // The last examined control point of N: "fraction", floor(N
+  // check_fraction) (at most N - 4); "released", EGO's N - 3 - (N - 6) / 3
+  // in integers (one less than floor(2N/3) for some N).
+  std::string examined_end = "fraction";
   void describe(ParamTable& t);
 };
 
@@ -61,10 +79,12 @@ struct CollisionSegment {
 
 /// Finds the runs of blocked control points among Q_first .. Q_last (inclusive);
 /// a run reaching Q_last is closed by the first free point after it (none:
-/// dropped, and *open_run set when given).
+/// dropped, and *open_run set when given). After a run the scan goes on
+/// `resume` points past its free end (EGO's rebound: 2).
 std::vector<CollisionSegment> find_collision_segments(const ControlPoints& q,
                                                       const OccupancyGrid& grid, int first,
-                                                      int last, bool* open_run = nullptr);
+                                                      int last, bool* open_run = nullptr,
+                                                      int resume = 1);
 
 /// EGO's runs on the control polygon of Q_{first-1} .. Q_last: each edge
 /// (Q_{i-1}, Q_i) is sampled every `step` m; a run starts at the edge's
@@ -101,12 +121,24 @@ class AnchorPairBuilder {
   const AnchorPairParams& params() const { return params_; }
 
  private:
-  /// `released`: EGO's pairing of a run (an edge run of the first build, or
-  /// a whole run of the released rebound): its ends get pairs too, the guide
-  /// path is met middle-first, a run of one edge takes EGO's corner case.
-  bool pairs_for_segment(const ControlPoints& q, const OccupancyGrid& grid,
-                         const CollisionSegment& seg, AnchorPairs& pairs, int& added,
-                         const std::vector<char>* only_new, bool released);
+  /// A run with its guide path and the points it pairs.
+  struct GuidedRun {
+    CollisionSegment seg;       // the guide search's ends
+    int lo = 0, hi = 0;         // the points that may get a pair
+    int inner_lo = 0, inner_hi = 0;  // the points that look for a crossing
+    std::vector<Vec2> path;
+  };
+
+  /// The guide path between the run's free ends; false when there is none.
+  bool guide_path(const ControlPoints& q, const OccupancyGrid& grid, const CollisionSegment& seg,
+                  std::vector<Vec2>& path);
+  /// Pairs the points of `run`. `released`: EGO's pairing of a run (an edge
+  /// run of the first build, or a whole run of the released rebound): its
+  /// ends get pairs too, the guide path is met middle-first, a run of one
+  /// edge takes EGO's corner case.
+  void pair_run(const ControlPoints& q, const OccupancyGrid& grid, const GuidedRun& run,
+                AnchorPairs& pairs, int& added, const std::vector<char>* only_new,
+                bool released) const;
 
   AnchorPairParams params_;
   AStarSearch search_;

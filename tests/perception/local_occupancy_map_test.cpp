@@ -139,3 +139,35 @@ TEST_CASE("bad map settings are input errors", "[perception][occupancy]") {
   p.mode = "memory";
   CHECK_THROWS_AS(LocalOccupancyMap(p), InputError);
 }
+
+TEST_CASE("map_bounds: outside a fixed map's edge every cell is occupied, without inflation",
+          "[perception][occupancy]") {
+  for (const std::string mode : {"accumulate", "ego"}) {
+    OccupancyParams p = params(mode);
+    p.bounds = "-3,-2.5,4,6";
+    LocalOccupancyMap map(p);
+    map.update(make_scan({}, Vec2::Zero(), 0.0, sensor()));  // nothing in sight
+    CHECK(map.occupied(Vec2(-3.05, 0.0)));
+    CHECK_FALSE(map.occupied(Vec2(-2.95, 0.0)));  // inside, one cell from the edge: not inflated
+    CHECK(map.occupied(Vec2(4.05, 0.0)));
+    CHECK_FALSE(map.occupied(Vec2(3.95, 0.0)));
+    CHECK(map.occupied(Vec2(0.0, -2.55)));
+    CHECK_FALSE(map.occupied(Vec2(0.0, -2.45)));
+    CHECK(map.occupied(Vec2(0.0, 6.05)));
+    CHECK(map.occupied(Vec2(9.0, 9.0)));
+    CHECK_FALSE(map.occupied(Vec2(1.0, 1.0)));
+    CHECK(map.state(Vec2(-3.05, 0.0)) != CellState::Occupied);  // the raw map is what was seen
+  }
+  OccupancyParams none = params("ego");
+  LocalOccupancyMap open(none);
+  open.update(make_scan({}, Vec2::Zero(), 0.0, sensor()));
+  CHECK_FALSE(open.occupied(Vec2(-3.05, 0.0)));
+}
+
+TEST_CASE("map_bounds that are not four numbers with min < max are rejected by name", "[perception][occupancy]") {
+  for (const std::string bad : {"1,2,3", "1,2,3,4,5", "a,0,1,1", "0,0,0,1", "2,0,1,1", "0,0,1,nan", ",0,1,1"}) {
+    OccupancyParams p;
+    p.bounds = bad;
+    CHECK_THROWS_WITH(LocalOccupancyMap(p), Catch::Contains("map_bounds") && Catch::Contains(bad));
+  }
+}

@@ -260,3 +260,115 @@ TEST_CASE("EGO's last run without a guide path: dropped in a rebound, no pair at
   CHECK(built("released", nullptr) == 0);  // EGO's initControlPoints returns before pairing
   CHECK(built("released", &all_new) > 0);  // its rebound drops the last run only
 }
+
+namespace {
+
+/// A wall across the path, one cell thick, between y = -1 and 1 at `x`.
+void add_wall(OccupancyGrid& g, double x) {
+  const int cx = g.world_to_cell(Vec2(x, 0.0)).x;
+  for (int y = 90; y < 110; ++y) g(cx, y) = 1;
+}
+
+}  // namespace
+
+TEST_CASE("EGO moves apart the ends of two runs that share a free point, so neither pairs it",
+          "[planning][anchors]") {
+  const UniformBspline s = test::straight_spline(12.0);
+  const ControlPoints& q = s.control_points();
+  // Two thin walls on either side of Q_k, in the edges (Q_k-1, Q_k) and (Q_k, Q_k+1).
+  const int k = 12;
+  OccupancyGrid g(400, 200, 0.1, Vec2(-5, -10), 0);
+  add_wall(g, q(0, k - 1) + 0.12);
+  add_wall(g, q(0, k + 1) - 0.12);
+  const auto runs = find_edge_segments(q, g, kBsplineDegree, static_cast<int>(q.cols()) - 4, 0.05);
+  REQUIRE(runs.size() == 2);
+  REQUIRE(runs[0].out == k);
+  REQUIRE(runs[1].in == k);
+  const auto build = [&](const std::string& ends, const std::string& copies) {
+    AnchorPairParams ap;
+    ap.check_fraction = 1.0;
+    ap.run_ends = ends;
+    ap.pair_copies = copies;
+    AnchorPairs pairs;
+    REQUIRE(AnchorPairBuilder(ap).build(q, g, pairs));
+    return pairs;
+  };
+  const AnchorPairs shared = build("shared", "nearest");
+  const AnchorPairs apart = build("released", "nearest");
+  CHECK(shared[k].size() == 2);  // one pair from each run
+  CHECK(apart[k].empty());
+  // The outer ends are paired alike: the guide searches kept their ends.
+  for (int j : {k - 1, k + 1}) {
+    REQUIRE(shared[j].size() == 1);
+    REQUIRE(apart[j].size() == 1);
+    CHECK(shared[j][0].p == apart[j][0].p);
+    CHECK(shared[j][0].v == apart[j][0].v);
+  }
+  // With EGO's corner case the second run's first end, Q_k, is its own p.
+  const AnchorPairs released = build("released", "released");
+  REQUIRE(released[k].size() == 1);
+  CHECK(released[k][0].p == q.col(k));
+  REQUIRE(released[k + 1].size() == 1);
+  CHECK(released[k + 1][0].v == released[k][0].v);  // the second end copies the first
+}
+
+TEST_CASE("EGO's rebound scan resumes two points after a run, missing a one-point run behind it",
+          "[planning][anchors]") {
+  const UniformBspline s = test::straight_spline(12.0);
+  const ControlPoints& q = s.control_points();
+  OccupancyGrid g(400, 200, 0.1, Vec2(-5, -10), 0);
+  // Q_10 and Q_11 blocked, Q_12 free, Q_13 blocked, Q_14 free.
+  for (int j : {10, 11, 13}) g[g.world_to_cell(q.col(j))] = 1;
+  const int last = static_cast<int>(q.cols()) - 4;
+  const auto every = find_collision_segments(q, g, kBsplineDegree, last, nullptr, 1);
+  REQUIRE(every.size() == 2);
+  CHECK(every[1].in == 12);
+  CHECK(every[1].out == 14);
+  const auto released = find_collision_segments(q, g, kBsplineDegree, last, nullptr, 2);
+  REQUIRE(released.size() == 1);
+  CHECK(released[0].in == 9);
+  CHECK(released[0].out == 12);
+}
+
+TEST_CASE("EGO's chain copies: after the last crossing a run's points copy that crossing's pair",
+          "[planning][anchors]") {
+  // Round a disc, the run's free end after the last inner point copies that
+  // point's pair in both modes, and the first free end copies its right
+  // neighbour's; the chain and the nearest pair agree when every inner point
+  // has its own crossing.
+  const OccupancyGrid disc = test::disc_grid(Vec2(5.0, 0.3), 1.0);
+  const UniformBspline s = test::straight_spline(12.0);
+  const ControlPoints& q = s.control_points();
+  const auto runs = find_edge_segments(q, disc, kBsplineDegree, static_cast<int>(q.cols()) - 4, 0.05);
+  REQUIRE(runs.size() == 1);
+  AnchorPairParams ap;
+  ap.check_fraction = 1.0;
+  AnchorPairs nearest, chain;
+  REQUIRE(AnchorPairBuilder(ap).build(q, disc, nearest));
+  ap.pair_copies = "released";
+  REQUIRE(AnchorPairBuilder(ap).build(q, disc, chain));
+  const int in = runs[0].in, out = runs[0].out;
+  REQUIRE(chain[out].size() == 1);
+  CHECK(chain[out][0].p == chain[out - 1][0].p);
+  REQUIRE(chain[in].size() == 1);
+  CHECK(chain[in][0].p == chain[in + 1][0].p);
+  for (int j = in; j <= out; ++j) {
+    REQUIRE(nearest[j].size() == 1);
+    CHECK(nearest[j][0].p == chain[j][0].p);
+  }
+}
+
+TEST_CASE("EGO's examined end is N - 3 - (N - 6) / 3 in integers, below floor(2N/3) for some N",
+          "[planning][anchors]") {
+  AnchorPairParams ap;
+  const AnchorPairBuilder fraction(ap);
+  ap.examined_end = "released";
+  const AnchorPairBuilder released(ap);
+  CHECK(fraction.last_checked(15) == 10);
+  CHECK(released.last_checked(15) == 9);
+  CHECK(fraction.last_checked(20) == 13);
+  CHECK(released.last_checked(20) == 13);
+  CHECK(fraction.last_checked(30) == 20);
+  CHECK(released.last_checked(30) == 19);
+  CHECK(released.last_checked(7) == 3);  // never past the last free point, N - 4
+}
