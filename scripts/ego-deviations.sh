@@ -67,6 +67,9 @@ variants=(
   "at_evaluation|a found obstacle ends the solve at the evaluation that finds it|rebound_stop=at_evaluation|"
   "no_corner_cutting|the guide A* does not cut corners|guide_corner_cutting=false|"
   "keep_runs|a run without a guide path goes without pairs, the other runs kept|rebound_runs=keep|"
+  "shared_ends|a free point between two runs paired by both, the rebound's scan going on after a run|run_ends=shared|"
+  "nearest_copies|points without a crossing copy the nearest pair; a one-edge run's ends on the surface|pair_copies=nearest|"
+  "fraction_end|the last examined point floor(2N/3)|examined_end=fraction|"
   "former|all of the above: this project's former choices|$former|"
   "more_thuente_paper|Moré-Thuente with the paper's third-case bound|lbfgs_line_search=more_thuente_paper|"
   "hull|EGO's per-axis hull test for reallocation (released)|reallocation_check=hull_per_axis|"
@@ -81,9 +84,6 @@ variants=(
   "wait_target|WAIT_TARGET after a trajectory flown to its end (released)|trajectory_end=wait_target|"
   "requeue|the guide A* does not re-queue (released)|guide_requeue=false|"
   "fresh_sampling|a fresh polynomial sampled every ts, ts shrunk by 1.5 to 0.6 m (released)|fresh_sampling=released|"
-  "run_ends|the ends of runs sharing a free point moved apart, the rebound's scan resuming two points on (released)|run_ends=released|"
-  "pair_copies|points without a crossing copy along EGO's chain, its one-edge corner case (released)|pair_copies=released|"
-  "examined_end|the last examined point N - 3 - (N - 6) / 3 (released)|examined_end=released|"
   "map_bounds|a fixed map, outside it occupied, at each scene's bounds (released)|map_bounds={bounds}|"
 )
 scenes=(scenarios/scene1_urban.json scenarios/scene2_outdoor.json)

@@ -40,7 +40,7 @@ void AnchorPairParams::describe(ParamTable& t) {
         {"nearest", "released"});
   t.add("examined_end", examined_end,
         "the last examined control point of N: floor(N check_fraction), or as released "
-        "N - 3 - (N - 6) / 3 (EGO: released)", {"fraction", "released"});
+        "N - 3 - floor((N - 6) (1 - check_fraction)) (EGO: released)", {"fraction", "released"});
 }
 
 std::vector<CollisionSegment> find_collision_segments(const ControlPoints& q,
@@ -127,8 +127,11 @@ AnchorPairBuilder::AnchorPairBuilder(AnchorPairParams params) : params_(params) 
 
 int AnchorPairBuilder::last_checked(int n) const {
   const int last_free = n - 1 - kBsplineDegree;
-  if (params_.examined_end == "released")  // EGO's i_end, its 2/3 in integers
-    return std::min(last_free, n - kBsplineDegree - (n - 2 * kBsplineDegree) / 3);
+  // EGO's i_end: the points between the fixed ends less the unexamined share, in integers.
+  if (params_.examined_end == "released")
+    return std::min(last_free, n - kBsplineDegree -
+                                   static_cast<int>(std::floor((n - 2 * kBsplineDegree) *
+                                                               (1.0 - params_.check_fraction))));
   return std::min(last_free, static_cast<int>(std::floor(n * params_.check_fraction)));
 }
 

@@ -55,18 +55,18 @@ struct AnchorPairParams {
   // around their middle, so neither pairs it (the guide searches keep the
   // original ends), and the rebound's scan resumes two points after a run's
   // free end, so a one-point run right behind it is missed.
-  std::string run_ends = "shared";
+  std::string run_ends = "released";
   // The pairs of a released run's points without a crossing of their own
   // (its ends, a point whose normal misses the guide path): "nearest", the
   // nearest paired point's; "released", EGO's chain (the points after the
   // run's last crossing copy that one's, those before it the next pair to
   // their right), and a run of one edge pairs its first end with itself,
   // towards the crossing, the second end copying it.
-  std::string pair_copies = "nearest";
-  // The last examined control point of N: "fraction", floor(N
-  // check_fraction) (at most N - 4); "released", EGO's N - 3 - (N - 6) / 3
-  // in integers (one less than floor(2N/3) for some N).
-  std::string examined_end = "fraction";
+  std::string pair_copies = "released";
+  // The last examined control point of N (at most N - 4): "fraction",
+  // floor(N check_fraction); "released", EGO's N - 3 - floor((N - 6) (1 -
+  // check_fraction)), for 2/3 one less than floor(2N/3) for some N.
+  std::string examined_end = "released";
   void describe(ParamTable& t);
 };
 

@@ -112,6 +112,9 @@ TEST_CASE("released EGO's guide A* cuts the corners of a wall of diagonal cells"
     ap.check_fraction = 1.0;
     ap.guide_corner_cutting = cut;
     ap.rebound_runs = "keep";  // a run without a guide path goes without pairs
+    // EGO's one-edge corner case gives no pair when the guide path crosses
+    // the edge within 1 cm of its middle, as the cut corner here does.
+    ap.pair_copies = "nearest";
     AnchorPairs pairs;
     REQUIRE(AnchorPairBuilder(ap).build(q, g, pairs));
     for (int i = 0; i < q.cols(); ++i) with_pairs[cut] += pairs[i].empty() ? 0 : 1;
@@ -361,6 +364,7 @@ TEST_CASE("EGO's chain copies: after the last crossing a run's points copy that 
 TEST_CASE("EGO's examined end is N - 3 - (N - 6) / 3 in integers, below floor(2N/3) for some N",
           "[planning][anchors]") {
   AnchorPairParams ap;
+  ap.examined_end = "fraction";
   const AnchorPairBuilder fraction(ap);
   ap.examined_end = "released";
   const AnchorPairBuilder released(ap);
@@ -371,4 +375,6 @@ TEST_CASE("EGO's examined end is N - 3 - (N - 6) / 3 in integers, below floor(2N
   CHECK(fraction.last_checked(30) == 20);
   CHECK(released.last_checked(30) == 19);
   CHECK(released.last_checked(7) == 3);  // never past the last free point, N - 4
+  ap.check_fraction = 1.0;  // everything up to the last free point
+  CHECK(AnchorPairBuilder(ap).last_checked(30) == 26);
 }

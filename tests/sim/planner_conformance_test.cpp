@@ -100,7 +100,14 @@ TEST_CASE("every planner flies past a wall, through a gap and past a standing pe
 }
 
 TEST_CASE("for every planner a goal inside a building ends the trial as a failure", "[conformance][trial]") {
-  const Scenario s = goal_in_building_scene();
+  // The planner's decision, so under the ideal plant: with the quadrotor's
+  // lag the robot can leave a reference that clears the house. Measured:
+  // ranav-rastar's reference turned back 0.75 m from the house's wall after
+  // 24 s of circling it, and the robot, 1.2 m behind its reference in the
+  // turn (the plan starts from the reference's state, as EGO's), cut the
+  // house's corner.
+  Scenario s = goal_in_building_scene();
+  apply_reaction_preset("ideal", s.robot, s.sensor);
   for (const PlannerInfo& planner : planner_registry()) {
     const Expectation want = expectation_of(planner.name);
     const TrialRecord r = run_trial(s, planner.name, 0, TrialOptions{});
