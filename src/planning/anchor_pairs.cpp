@@ -41,11 +41,19 @@ void AnchorPairParams::describe(ParamTable& t) {
   t.add("examined_end", examined_end,
         "the last examined control point of N: floor(N check_fraction), or as released "
         "N - 3 - floor((N - 6) (1 - check_fraction)) (EGO: released)", {"fraction", "released"});
+  t.add("rebound_scan_start", rebound_scan_start,
+        "the rebound's scan starts at Q3, a run at the point before its first blocked one; or as "
+        "released at Q2, a run's free start searched backwards (EGO: released)",
+        {"free_points", "released"});
+  t.add("pair_march", pair_march,
+        "p found on samples a whole number of cells from Q_j, or as released a cell apart from the "
+        "crossing, not clipped to it (EGO: released)", {"from_point", "released"});
 }
 
 std::vector<CollisionSegment> find_collision_segments(const ControlPoints& q,
                                                       const OccupancyGrid& grid, int first,
-                                                      int last, bool* open_run, int resume) {
+                                                      int last, bool* open_run, int resume,
+                                                      bool backward_start) {
   std::vector<CollisionSegment> segs;
   const int n = static_cast<int>(q.cols());
   int i = first;
@@ -56,6 +64,7 @@ std::vector<CollisionSegment> find_collision_segments(const ControlPoints& q,
     }
     CollisionSegment s;
     s.in = i - 1;
+    while (backward_start && s.in > 0 && is_blocked(grid, q.col(s.in))) --s.in;
     int j = i;
     while (j < n && is_blocked(grid, q.col(j))) ++j;
     if (s.in < 0 || j >= n) {  // no free point on one side: nothing to guide towards
@@ -135,6 +144,10 @@ int AnchorPairBuilder::last_checked(int n) const {
   return std::min(last_free, static_cast<int>(std::floor(n * params_.check_fraction)));
 }
 
+int AnchorPairBuilder::first_rebound_checked() const {
+  return params_.rebound_scan_start == "released" ? kBsplineDegree - 1 : kBsplineDegree;
+}
+
 bool AnchorPairBuilder::build(const ControlPoints& q, const OccupancyGrid& grid,
                               AnchorPairs& pairs, int* added, const std::vector<char>* only_new,
                               bool* open_run) {
@@ -145,8 +158,9 @@ bool AnchorPairBuilder::build(const ControlPoints& q, const OccupancyGrid& grid,
   const bool apart = params_.run_ends == "released";
   auto segs = edges ? find_edge_segments(q, grid, kBsplineDegree, last_checked(n),
                                          0.5 * grid.resolution(), open_run)
-                    : find_collision_segments(q, grid, kBsplineDegree, last_checked(n), open_run,
-                                              apart && only_new ? 2 : 1);
+                    : find_collision_segments(q, grid, only_new ? first_rebound_checked() : kBsplineDegree,
+                                              last_checked(n), open_run, apart && only_new ? 2 : 1,
+                                              only_new && params_.rebound_scan_start == "released");
   const bool keep = params_.guide_failure == "keep_pairs";
   // Released EGO's rebound: a run with a new point is paired whole, as an edge run is.
   const bool whole_runs = only_new && params_.new_pairs == "released";
@@ -230,11 +244,20 @@ bool intersect_normal_plane(const std::vector<Vec2>& path, const Vec2& qj, const
 /// The pair of control point `qj` towards `hit` on the guide path: marching
 /// from the path back towards Q_j, p is the last free sample before the first
 /// blocked one (the obstacle's surface, one step out); none when hit is Q_j.
-std::optional<AnchorPair> pair_towards(const OccupancyGrid& grid, const Vec2& qj, const Vec2& hit) {
+/// `released`: EGO's march (AnchorPairParams::pair_march).
+std::optional<AnchorPair> pair_towards(const OccupancyGrid& grid, const Vec2& qj, const Vec2& hit,
+                                       bool released) {
   const Vec2 dir = hit - qj;
   const double len = dir.norm();
-  if (len < 1e-9) return std::nullopt;
+  if (len < (released ? 1e-5 : 1e-9)) return std::nullopt;
   const double res = grid.resolution();
+  if (released) {
+    // Every march ends: the last sample lies within a cell of Q_j.
+    for (double a = len;; a -= res) {
+      const bool occ = is_blocked(grid, qj + dir * (a / len));
+      if (occ || a < res) return AnchorPair{qj + dir * ((occ ? a + res : a) / len), dir / len};
+    }
+  }
   Vec2 p = qj;
   const int steps = static_cast<int>(std::ceil(len / res));
   for (int k = steps; k >= 0; --k) {
@@ -314,7 +337,9 @@ void AnchorPairBuilder::pair_run(const ControlPoints& q, const OccupancyGrid& gr
     ++added;
   };
   const auto add_towards = [&](int j, const Vec2& hit) {
-    if (const std::optional<AnchorPair> ap = pair_towards(grid, q.col(j), hit)) add(j, *ap);
+    if (const std::optional<AnchorPair> ap =
+            pair_towards(grid, q.col(j), hit, params_.pair_march == "released"))
+      add(j, *ap);
   };
   // Each point inside the run meets the guide path in its normal plane.
   for (int j = run.inner_lo; j <= run.inner_hi; ++j) {

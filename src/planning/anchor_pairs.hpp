@@ -67,6 +67,19 @@ struct AnchorPairParams {
   // floor(N check_fraction); "released", EGO's N - 3 - floor((N - 6) (1 -
   // check_fraction)), for 2/3 one less than floor(2N/3) for some N.
   std::string examined_end = "released";
+  // Where the rebound's scan starts: "free_points", at Q3 (the first free
+  // control point), a run starting at the point before its first blocked
+  // one; "released", EGO: at Q2, a run's free start searched backwards
+  // (Q0 when none), so that a run reaching back into the fixed start still
+  // has a free end.
+  std::string rebound_scan_start = "free_points";
+  // How p is found between Q_j and its crossing of the guide path:
+  // "from_point", samples a whole number of cells from Q_j, p one cell out
+  // of the first blocked one met from the crossing (Q_j when none); "released",
+  // EGO: samples a cell apart from the crossing towards Q_j, p one cell back
+  // from the first blocked one (not clipped to the crossing), or the last
+  // sample, within a cell of Q_j; no pair closer than 1e-5 m.
+  std::string pair_march = "from_point";
   void describe(ParamTable& t);
 };
 
@@ -80,11 +93,14 @@ struct CollisionSegment {
 /// Finds the runs of blocked control points among Q_first .. Q_last (inclusive);
 /// a run reaching Q_last is closed by the first free point after it (none:
 /// dropped, and *open_run set when given). After a run the scan goes on
-/// `resume` points past its free end (EGO's rebound: 2).
+/// `resume` points past its free end (EGO's rebound: 2). A run starts at the
+/// point before its first blocked one, or with `backward_start` at the first
+/// free point before it (Q0 when none; EGO's rebound).
 std::vector<CollisionSegment> find_collision_segments(const ControlPoints& q,
                                                       const OccupancyGrid& grid, int first,
                                                       int last, bool* open_run = nullptr,
-                                                      int resume = 1);
+                                                      int resume = 1,
+                                                      bool backward_start = false);
 
 /// EGO's runs on the control polygon of Q_{first-1} .. Q_last: each edge
 /// (Q_{i-1}, Q_i) is sampled every `step` m; a run starts at the edge's
@@ -117,6 +133,8 @@ class AnchorPairBuilder {
 
   /// The last index examined for N control points.
   int last_checked(int n) const;
+  /// The first index the rebound's scan examines.
+  int first_rebound_checked() const;
 
   const AnchorPairParams& params() const { return params_; }
 

@@ -126,10 +126,11 @@ bool is_solver_error(LbfgsStatus s) {
 /// (behind no pair's plane): EGO's "new obstacle" test of the rebound.
 /// Released EGO also counts a point within one cell in front of a plane as known.
 std::vector<char> newly_colliding(const ControlPoints& q, const OccupancyGrid& grid,
-                                  const AnchorPairs& pairs, int last, bool released, bool& any) {
+                                  const AnchorPairs& pairs, int first, int last, bool released,
+                                  bool& any) {
   std::vector<char> mask(q.cols(), 0);
   any = false;
-  for (int i = kBsplineDegree; i <= last; ++i) {
+  for (int i = first; i <= last; ++i) {
     if (!is_blocked(grid, q.col(i))) continue;
     bool known = false;
     for (const AnchorPair& ap : pairs[i]) {
@@ -151,7 +152,8 @@ bool ReboundOptimizer::repair_pairs(const ControlPoints& q, const OccupancyGrid&
   // Released EGO segments the colliding result anew, as its first build.
   if (anchors_.params().new_pairs == "released") return anchors_.build(q, grid, pairs);
   bool any = false;
-  const std::vector<char> mask = newly_colliding(q, grid, pairs, last, released_trigger, any);
+  const std::vector<char> mask =
+      newly_colliding(q, grid, pairs, anchors_.first_rebound_checked(), last, released_trigger, any);
   return !any || anchors_.build(q, grid, pairs, nullptr, &mask);
 }
 
@@ -206,7 +208,8 @@ ReboundResult ReboundOptimizer::optimize(UniformBspline& spline, const ReboundPr
   bool guide_failed = false, open_run = false;
   const RestartHook hook = [&](const ControlPoints& qe) {
     bool any = false;
-    const std::vector<char> mask = newly_colliding(qe, grid, pairs, last, released, any);
+    const std::vector<char> mask =
+        newly_colliding(qe, grid, pairs, anchors_.first_rebound_checked(), last, released, any);
     if (!any) return false;
     int added = 0;
     if (!anchors_.build(qe, grid, pairs, &added, &mask, &open_run)) guide_failed = true;

@@ -378,3 +378,62 @@ TEST_CASE("EGO's examined end is N - 3 - (N - 6) / 3 in integers, below floor(2N
   ap.check_fraction = 1.0;  // everything up to the last free point
   CHECK(AnchorPairBuilder(ap).last_checked(30) == 26);
 }
+
+TEST_CASE("EGO's rebound scan starts at Q2 and searches a run's free start backwards",
+          "[planning][anchors]") {
+  // Control points 0.4 m apart along x (a plan under way), Q2 and Q3 in
+  // single blocked cells, Q1 and Q4 free.
+  ControlPoints q(2, 16);
+  for (int j = 0; j < q.cols(); ++j) q.col(j) = Vec2(0.4 * j + 0.05, 0.05);
+  OccupancyGrid g(400, 200, 0.1, Vec2(-5, -10), 0);
+  for (int j : {2, 3}) g[g.world_to_cell(q.col(j))] = 1;
+  const int last = static_cast<int>(q.cols()) - 4;
+  const auto ours = find_collision_segments(q, g, kBsplineDegree, last);
+  REQUIRE(ours.size() == 1);
+  CHECK(ours[0].in == 2);  // blocked: no guide path can start there
+  const auto released = find_collision_segments(q, g, kBsplineDegree - 1, last, nullptr, 2, true);
+  REQUIRE(released.size() == 1);
+  CHECK(released[0].in == 1);
+  CHECK(released[0].out == 4);
+  std::vector<char> only_new(q.cols(), 0);
+  only_new[3] = 1;
+  int added[2] = {-1, -1};
+  for (const std::string start : {"free_points", "released"}) {
+    AnchorPairParams ap;
+    ap.rebound_scan_start = start;
+    AnchorPairs pairs;
+    REQUIRE(AnchorPairBuilder(ap).build(q, g, pairs, &added[start == "released"], &only_new));
+  }
+  CHECK(added[0] == 0);  // the run's guide search started in an obstacle
+  CHECK(added[1] > 0);
+}
+
+TEST_CASE("EGO's march for p steps from the crossing and keeps p within a cell of the surface",
+          "[planning][anchors]") {
+  const Vec2 c(5.0, 0.3);
+  const double radius = 1.0;
+  const OccupancyGrid g = test::disc_grid(c, radius);
+  const UniformBspline s = test::straight_spline(12.0);
+  const ControlPoints& q = s.control_points();
+  AnchorPairs from_point, released;
+  AnchorPairParams ap;
+  ap.check_fraction = 1.0;
+  ap.pair_march = "from_point";
+  REQUIRE(AnchorPairBuilder(ap).build(q, g, from_point));
+  ap.pair_march = "released";
+  REQUIRE(AnchorPairBuilder(ap).build(q, g, released));
+  int differ = 0, paired = 0;
+  for (int j = 0; j < q.cols(); ++j) {
+    REQUIRE(released[j].size() == from_point[j].size());
+    for (size_t k = 0; k < released[j].size(); ++k) {
+      ++paired;
+      const AnchorPair& p = released[j][k];
+      CHECK(p.v == from_point[j][k].v);  // the same crossing, the same direction
+      CHECK((p.p - c).norm() >= radius - 0.08);  // the disc's cells reach 0.07 m past its radius
+      CHECK((p.p - c).norm() <= radius + 0.2);
+      differ += (p.p - from_point[j][k].p).norm() > 1e-9 ? 1 : 0;
+    }
+  }
+  REQUIRE(paired > 0);
+  CHECK(differ > 0);
+}
