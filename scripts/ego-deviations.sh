@@ -70,6 +70,8 @@ variants=(
   "shared_ends|a free point between two runs paired by both, the rebound's scan going on after a run|run_ends=shared|"
   "nearest_copies|points without a crossing copy the nearest pair; a one-edge run's ends on the surface|pair_copies=nearest|"
   "fraction_end|the last examined point floor(2N/3)|examined_end=fraction|"
+  "scan_from_q3|the rebound's scan from Q3, a run starting at the point before its first blocked one|rebound_scan_start=free_points|"
+  "march_from_point|p on samples a whole number of cells from the control point|pair_march=from_point|"
   "former|all of the above: this project's former choices|$former|"
   "more_thuente_paper|Moré-Thuente with the paper's third-case bound|lbfgs_line_search=more_thuente_paper|"
   "hull|EGO's per-axis hull test for reallocation (released)|reallocation_check=hull_per_axis|"

@@ -77,7 +77,8 @@ std::vector<std::string> label_noise_sets(double p) {
 /// retry, the safety check's samples by distance and every failure counted;
 /// LBFGS++'s line search, the stop at the evaluation that finds an obstacle,
 /// a guide A* without corner cutting, a run without a guide path kept, runs
-/// that share their ends, the nearest pair copied and floor(2N/3) examined.
+/// that share their ends, the nearest pair copied, floor(2N/3) examined, the
+/// rebound's scan from Q3 and p on a lattice from the control point.
 std::vector<std::string> ego_reimplementation_sets() {
   std::vector<std::string> sets;
   for (const char* s :
@@ -91,7 +92,8 @@ std::vector<std::string> ego_reimplementation_sets() {
         "post_check=examined", "solver_error=keep_best", "new_pairs=new_points",
         "random_retry_path=two_quintics", "safety_sample_step_s=0", "failure_count=every_failure",
         "lbfgs_line_search=nocedal_wright", "rebound_stop=at_evaluation", "guide_corner_cutting=false",
-        "rebound_runs=keep", "run_ends=shared", "pair_copies=nearest", "examined_end=fraction"})
+        "rebound_runs=keep", "run_ends=shared", "pair_copies=nearest", "examined_end=fraction",
+        "rebound_scan_start=free_points", "pair_march=from_point"})
     sets.push_back(std::string("planner.ego.") + s);
   return sets;
 }

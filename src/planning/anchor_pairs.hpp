@@ -72,14 +72,14 @@ struct AnchorPairParams {
   // one; "released", EGO: at Q2, a run's free start searched backwards
   // (Q0 when none), so that a run reaching back into the fixed start still
   // has a free end.
-  std::string rebound_scan_start = "free_points";
+  std::string rebound_scan_start = "released";
   // How p is found between Q_j and its crossing of the guide path:
   // "from_point", samples a whole number of cells from Q_j, p one cell out
   // of the first blocked one met from the crossing (Q_j when none); "released",
   // EGO: samples a cell apart from the crossing towards Q_j, p one cell back
   // from the first blocked one (not clipped to the crossing), or the last
   // sample, within a cell of Q_j; no pair closer than 1e-5 m.
-  std::string pair_march = "from_point";
+  std::string pair_march = "released";
   void describe(ParamTable& t);
 };
 
