@@ -149,7 +149,7 @@ int64_t SscModel::macs_per_frame() const {
 }
 
 std::vector<std::vector<uint8_t>> SscModel::complete(const std::vector<const ssc::SscFrame*>& frames, int batch) const {
-  torch::NoGradGuard no_grad;
+  c10::InferenceMode inference;
   const int b = std::max(1, batch);
   std::vector<std::vector<uint8_t>> out;
   out.reserve(frames.size());
