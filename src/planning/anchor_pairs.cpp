@@ -43,7 +43,8 @@ void AnchorPairParams::describe(ParamTable& t) {
         "N - 3 - floor((N - 6) (1 - check_fraction)) (EGO: released)", {"fraction", "released"});
   t.add("rebound_scan_start", rebound_scan_start,
         "the rebound's scan starts at Q3, a run at the point before its first blocked one; or as "
-        "released at Q2, a run's free start searched backwards (EGO: released)",
+        "released at Q2, a run found at a new point only, its free start searched backwards (EGO: "
+        "released)",
         {"free_points", "released"});
   t.add("pair_march", pair_march,
         "p found on samples a whole number of cells from Q_j, or as released a cell apart from the "
@@ -53,12 +54,13 @@ void AnchorPairParams::describe(ParamTable& t) {
 std::vector<CollisionSegment> find_collision_segments(const ControlPoints& q,
                                                       const OccupancyGrid& grid, int first,
                                                       int last, bool* open_run, int resume,
-                                                      bool backward_start) {
+                                                      bool backward_start,
+                                                      const std::vector<char>* trigger) {
   std::vector<CollisionSegment> segs;
   const int n = static_cast<int>(q.cols());
   int i = first;
   while (i <= last) {
-    if (!is_blocked(grid, q.col(i))) {
+    if (!is_blocked(grid, q.col(i)) || (trigger && !(*trigger)[i])) {
       ++i;
       continue;
     }
@@ -156,11 +158,12 @@ bool AnchorPairBuilder::build(const ControlPoints& q, const OccupancyGrid& grid,
   if (added) *added = 0;
   const bool edges = !only_new && params_.segmentation == "polygon_edges";
   const bool apart = params_.run_ends == "released";
+  const bool scan_released = only_new && params_.rebound_scan_start == "released";
   auto segs = edges ? find_edge_segments(q, grid, kBsplineDegree, last_checked(n),
                                          0.5 * grid.resolution(), open_run)
                     : find_collision_segments(q, grid, only_new ? first_rebound_checked() : kBsplineDegree,
                                               last_checked(n), open_run, apart && only_new ? 2 : 1,
-                                              only_new && params_.rebound_scan_start == "released");
+                                              scan_released, scan_released ? only_new : nullptr);
   const bool keep = params_.guide_failure == "keep_pairs";
   // Released EGO's rebound: a run with a new point is paired whole, as an edge run is.
   const bool whole_runs = only_new && params_.new_pairs == "released";

@@ -69,9 +69,10 @@ struct AnchorPairParams {
   std::string examined_end = "released";
   // Where the rebound's scan starts: "free_points", at Q3 (the first free
   // control point), a run starting at the point before its first blocked
-  // one; "released", EGO: at Q2, a run's free start searched backwards
-  // (Q0 when none), so that a run reaching back into the fixed start still
-  // has a free end.
+  // one; "released", EGO: at Q2, a run found only at a new point (blocked
+  // and behind none of its pairs' planes) and its free start searched
+  // backwards (Q0 when none), so that a run reaching back over known
+  // points or into the fixed start still has a free end.
   std::string rebound_scan_start = "released";
   // How p is found between Q_j and its crossing of the guide path:
   // "from_point", samples a whole number of cells from Q_j, p one cell out
@@ -95,12 +96,15 @@ struct CollisionSegment {
 /// dropped, and *open_run set when given). After a run the scan goes on
 /// `resume` points past its free end (EGO's rebound: 2). A run starts at the
 /// point before its first blocked one, or with `backward_start` at the first
-/// free point before it (Q0 when none; EGO's rebound).
+/// free point before it (Q0 when none; EGO's rebound). With `trigger` only a
+/// blocked point whose entry is nonzero starts a run (EGO's rebound: a new
+/// point), the blocked points before it joining the run.
 std::vector<CollisionSegment> find_collision_segments(const ControlPoints& q,
                                                       const OccupancyGrid& grid, int first,
                                                       int last, bool* open_run = nullptr,
                                                       int resume = 1,
-                                                      bool backward_start = false);
+                                                      bool backward_start = false,
+                                                      const std::vector<char>* trigger = nullptr);
 
 /// EGO's runs on the control polygon of Q_{first-1} .. Q_last: each edge
 /// (Q_{i-1}, Q_i) is sampled every `step` m; a run starts at the edge's

@@ -437,3 +437,26 @@ TEST_CASE("EGO's march for p steps from the crossing and keeps p within a cell o
   REQUIRE(paired > 0);
   CHECK(differ > 0);
 }
+
+TEST_CASE("EGO's rebound scan starts a run only at a new point, so known points do not hide one",
+          "[planning][anchors]") {
+  ControlPoints q(2, 16);
+  for (int j = 0; j < q.cols(); ++j) q.col(j) = Vec2(0.4 * j + 0.05, 0.05);
+  OccupancyGrid g(400, 200, 0.1, Vec2(-5, -10), 0);
+  // Q5, Q6 blocked and known (behind their pairs' planes), Q7 free, Q8 blocked and new.
+  for (int j : {5, 6, 8}) g[g.world_to_cell(q.col(j))] = 1;
+  std::vector<char> only_new(q.cols(), 0);
+  only_new[8] = 1;
+  const int last = static_cast<int>(q.cols()) - 4;
+  // Every blocked run, resuming two points on: the known run ends at Q7 and
+  // the scan goes on at Q9, past the new point.
+  const auto every = find_collision_segments(q, g, kBsplineDegree - 1, last, nullptr, 2, true);
+  REQUIRE(every.size() == 1);
+  CHECK(every[0].in == 4);
+  CHECK(every[0].out == 7);
+  // EGO's scan passes the known points one by one and finds the new one.
+  const auto released = find_collision_segments(q, g, kBsplineDegree - 1, last, nullptr, 2, true, &only_new);
+  REQUIRE(released.size() == 1);
+  CHECK(released[0].in == 7);
+  CHECK(released[0].out == 9);
+}
