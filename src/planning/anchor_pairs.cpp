@@ -134,20 +134,19 @@ AnchorPairBuilder::AnchorPairBuilder(AnchorPairParams params) : params_(params) 
   ap.corner_cutting = params_.guide_corner_cutting;
   ap.requeue = params_.guide_requeue;
   search_ = AStarSearch(ap);
+  first_rebound_ = params_.rebound_scan_start == "released" ? kBsplineDegree - 1 : kBsplineDegree;
+  examined_released_ = params_.examined_end == "released";
+  march_released_ = params_.pair_march == "released";
 }
 
 int AnchorPairBuilder::last_checked(int n) const {
   const int last_free = n - 1 - kBsplineDegree;
   // EGO's i_end: the points between the fixed ends less the unexamined share, in integers.
-  if (params_.examined_end == "released")
+  if (examined_released_)
     return std::min(last_free, n - kBsplineDegree -
                                    static_cast<int>(std::floor((n - 2 * kBsplineDegree) *
                                                                (1.0 - params_.check_fraction))));
   return std::min(last_free, static_cast<int>(std::floor(n * params_.check_fraction)));
-}
-
-int AnchorPairBuilder::first_rebound_checked() const {
-  return params_.rebound_scan_start == "released" ? kBsplineDegree - 1 : kBsplineDegree;
 }
 
 bool AnchorPairBuilder::build(const ControlPoints& q, const OccupancyGrid& grid,
@@ -158,7 +157,7 @@ bool AnchorPairBuilder::build(const ControlPoints& q, const OccupancyGrid& grid,
   if (added) *added = 0;
   const bool edges = !only_new && params_.segmentation == "polygon_edges";
   const bool apart = params_.run_ends == "released";
-  const bool scan_released = only_new && params_.rebound_scan_start == "released";
+  const bool scan_released = only_new && first_rebound_ < kBsplineDegree;
   auto segs = edges ? find_edge_segments(q, grid, kBsplineDegree, last_checked(n),
                                          0.5 * grid.resolution(), open_run)
                     : find_collision_segments(q, grid, only_new ? first_rebound_checked() : kBsplineDegree,
@@ -341,7 +340,7 @@ void AnchorPairBuilder::pair_run(const ControlPoints& q, const OccupancyGrid& gr
   };
   const auto add_towards = [&](int j, const Vec2& hit) {
     if (const std::optional<AnchorPair> ap =
-            pair_towards(grid, q.col(j), hit, params_.pair_march == "released"))
+            pair_towards(grid, q.col(j), hit, march_released_))
       add(j, *ap);
   };
   // Each point inside the run meets the guide path in its normal plane.

@@ -138,7 +138,7 @@ class AnchorPairBuilder {
   /// The last index examined for N control points.
   int last_checked(int n) const;
   /// The first index the rebound's scan examines.
-  int first_rebound_checked() const;
+  int first_rebound_checked() const { return first_rebound_; }
 
   const AnchorPairParams& params() const { return params_; }
 
@@ -164,6 +164,10 @@ class AnchorPairBuilder {
 
   AnchorPairParams params_;
   AStarSearch search_;
+  // The string choices read per call in the rebound's hot path, resolved once.
+  int first_rebound_ = kBsplineDegree;
+  bool examined_released_ = false;
+  bool march_released_ = false;
 };
 
 }  // namespace ranav
