@@ -158,17 +158,22 @@ void LocalOccupancyMap::rebuild_inflation() {
   inflated_.fill(kFree);
   const float* l = logodds_.data().data();
   uint8_t* out = inflated_.data().data();
+  const auto occupied_at = [&](int x, int y) { return l[static_cast<size_t>(y) * cells_ + x] > params_.l_occupied; };
   for (int y = 0; y < cells_; ++y)
     for (int x = 0; x < cells_; ++x) {
-      if (!(l[static_cast<size_t>(y) * cells_ + x] > params_.l_occupied)) continue;
-      // The disk, row by row, clipped to the window.
+      if (!occupied_at(x, y)) continue;
+      // A run of occupied cells [x, last] stamps the union of its cells'
+      // disks: each disk row widened to the run, clipped to the window.
+      int last = x;
+      while (last + 1 < cells_ && occupied_at(last + 1, y)) ++last;
       for (const DiskRow& row : disk_rows_) {
         const int iy = y + row.dy;
         if (iy < 0 || iy >= cells_) continue;
-        const int ix0 = std::max(0, x - row.half), ix1 = std::min(cells_ - 1, x + row.half);
+        const int ix0 = std::max(0, x - row.half), ix1 = std::min(cells_ - 1, last + row.half);
         std::fill(out + static_cast<size_t>(iy) * cells_ + ix0, out + static_cast<size_t>(iy) * cells_ + ix1 + 1,
                   kOccupied);
       }
+      x = last;
     }
   if (bounded_) block_outside_bounds();
 }

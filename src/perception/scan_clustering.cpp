@@ -131,32 +131,47 @@ void fit_circle(const Scan& scan, const ClusteringParams& p, ScanCluster& c) {
   c.circle = true;
 }
 
-void fit_box(const Scan& scan, const ClusteringParams& p, ScanCluster& c) {
+/// The box axes (ax, ay) of each yaw the box search tries: 0, step, ... below
+/// 90 degrees. Made once per scan and shared by its boxes.
+struct YawAxes {
+  double yaw;
+  Vec2 ax, ay;
+};
+
+std::vector<YawAxes> box_yaws(const ClusteringParams& p) {
   const double step = deg2rad(p.box_yaw_step_deg);
   const int n_steps = std::max(1, static_cast<int>(std::floor(0.5 * kPi / step)));
+  std::vector<YawAxes> out;
+  out.reserve(static_cast<size_t>(n_steps));
+  for (int k = 0; k < n_steps; ++k) {
+    const double yaw = k * step;
+    out.push_back({yaw, unit(yaw), unit(yaw + 0.5 * kPi)});
+  }
+  return out;
+}
+
+void fit_box(const Scan& scan, const ClusteringParams& p, const std::vector<YawAxes>& yaws, ScanCluster& c) {
   Vec2 best_lo = Vec2::Zero(), best_hi = Vec2::Zero();
   double best_yaw = 0.0;
   const bool closeness = p.box_criterion == "closeness";
   double best_score = -std::numeric_limits<double>::infinity();
-  for (int k = 0; k < n_steps; ++k) {
-    const double yaw = k * step;
-    const Vec2 ax = unit(yaw), ay = unit(yaw + 0.5 * kPi);
+  std::vector<Vec2> projected(c.rays.size());  // each point in the box axes of one yaw
+  for (const YawAxes& y : yaws) {
     Vec2 lo(std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity());
     Vec2 hi = -lo;
-    for (int i : c.rays) {
-      const Vec2& q = scan.rays[i].point;
-      const Vec2 pr(q.dot(ax), q.dot(ay));
-      lo = lo.cwiseMin(pr);
-      hi = hi.cwiseMax(pr);
+    for (size_t i = 0; i < c.rays.size(); ++i) {
+      const Vec2& q = scan.rays[c.rays[i]].point;
+      projected[i] = Vec2(q.dot(y.ax), q.dot(y.ay));
+      lo = lo.cwiseMin(projected[i]);
+      hi = hi.cwiseMax(projected[i]);
     }
     double score = 0.0;
     if (closeness) {
       // Zhang et al. 2017: each point scores 1 / (distance to the nearer of
       // the two box edges it is closest to, floored at d0).
-      for (int i : c.rays) {
-        const Vec2& q = scan.rays[i].point;
-        const double d1 = std::min(hi.x() - q.dot(ax), q.dot(ax) - lo.x());
-        const double d2 = std::min(hi.y() - q.dot(ay), q.dot(ay) - lo.y());
+      for (const Vec2& pr : projected) {
+        const double d1 = std::min(hi.x() - pr.x(), pr.x() - lo.x());
+        const double d2 = std::min(hi.y() - pr.y(), pr.y() - lo.y());
         score += 1.0 / std::max(std::min(d1, d2), p.box_closeness_floor_m);
       }
     } else {
@@ -166,7 +181,7 @@ void fit_box(const Scan& scan, const ClusteringParams& p, ScanCluster& c) {
       best_score = score;
       best_lo = lo;
       best_hi = hi;
-      best_yaw = yaw;
+      best_yaw = y.yaw;
     }
   }
   Vec2 mid = 0.5 * (best_lo + best_hi);
@@ -262,6 +277,7 @@ std::vector<ScanCluster> cluster_scan(const Scan& scan, const ClusteringParams& 
 
   // ---- split each group where the label changes for long enough
   std::vector<ScanCluster> clusters;
+  std::vector<YawAxes> yaws;  // made when the first box is fitted
   for (const auto& g : groups) {
     // Runs of equal labels; short runs take their predecessor's label.
     std::vector<std::pair<SemanticClass, std::vector<int>>> runs;
@@ -296,8 +312,10 @@ std::vector<ScanCluster> cluster_scan(const Scan& scan, const ClusteringParams& 
       c.partially_occluded = end_hidden(c.rays.front(), -1) || end_hidden(c.rays.back(), +1);
       if (is_circle_class(c.cls))
         fit_circle(scan, p, c);
-      else
-        fit_box(scan, p, c);
+      else {
+        if (yaws.empty()) yaws = box_yaws(p);
+        fit_box(scan, p, yaws, c);
+      }
       clusters.push_back(std::move(c));
     }
   }

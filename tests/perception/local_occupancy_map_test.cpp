@@ -51,6 +51,38 @@ TEST_CASE("accumulate mode: hits occupied, rays clear, shadows stay unknown", "[
   }
 }
 
+TEST_CASE("the inflated grid is every cell within the inflation radius of an occupied cell", "[perception][occupancy]") {
+  // Faces, a rotated building and people: long runs of occupied cells and
+  // lone ones, near each other and at the window's edge.
+  const std::vector<SynthObject> world{building(0, Vec2(0.0, 3.5), Vec2(2.0, 0.5)),
+                                       building(1, Vec2(-4.0, -3.0), Vec2(1.5, 0.8), 0.6),
+                                       person(2, Vec2(2.6, -1.0)), person(3, Vec2(-1.0, -9.7), Vec2::Zero(), 0.2)};
+  for (const std::string mode : {"accumulate", "ego"}) {
+    OccupancyParams p = params(mode);
+    p.inflation_m = 0.35;
+    LocalOccupancyMap map(p);
+    map.update(make_scan(world, Vec2::Zero(), 0.0, sensor()));
+    const Grid2D<uint8_t> g = map.to_grid();
+    std::vector<Cell> occupied;
+    for (size_t i = 0; i < g.size(); ++i)
+      if (map.state(g.cell_center(g.cell_of(i))) == CellState::Occupied) occupied.push_back(g.cell_of(i));
+    REQUIRE(occupied.size() > 50);
+    const double r_cells2 = (p.inflation_m / p.resolution) * (p.inflation_m / p.resolution);
+    int mismatches = 0;
+    for (size_t i = 0; i < g.size(); ++i) {
+      const Cell c = g.cell_of(i);
+      bool near = false;
+      for (const Cell& o : occupied) {
+        const int dx = c.x - o.x, dy = c.y - o.y;
+        near = near || (dx * dx + dy * dy) <= r_cells2 + 1e-9;
+      }
+      mismatches += near != (g[c] == LocalOccupancyMap::kOccupied);
+    }
+    INFO(mode);
+    CHECK(mismatches == 0);
+  }
+}
+
 TEST_CASE("ego mode forgets cells outside the re-marked region, accumulate mode keeps them", "[perception][occupancy]") {
   // Scan 1 sees a person at (0, 5). Scan 2: a building now hides that spot.
   const std::vector<SynthObject> first{person(0, Vec2(0.0, 5.0))};

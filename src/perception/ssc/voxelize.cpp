@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <stdexcept>
 
@@ -53,16 +54,37 @@ void traverse(const GridSpec& s, const Vec3& from, const Vec3& to, std::vector<u
     }
   }
   // The end voxel (holding the return) is not free.
-  const std::array<int, 3> end_voxel = {static_cast<int>(std::floor(b.x())), static_cast<int>(std::floor(b.y())),
-                                        static_cast<int>(std::floor(b.z()))};
+  const int ex = static_cast<int>(std::floor(b.x())), ey = static_cast<int>(std::floor(b.y())),
+            ez = static_cast<int>(std::floor(b.z()));
+  // The walk in scalars, the buffer index stepped with the voxel: this loop
+  // is most of a learned-perception frame outside the network.
+  int x = v[0], y = v[1], z = v[2];
+  double tx = t_max[0], ty = t_max[1], tz = t_max[2];
+  const std::ptrdiff_t sx = step[0], sy = step[1] * static_cast<std::ptrdiff_t>(s.nx),
+                       sz = step[2] * static_cast<std::ptrdiff_t>(s.nx) * s.ny;
+  std::ptrdiff_t at = inside(s, x, y, z) ? static_cast<std::ptrdiff_t>(s.index(x, y, z)) : 0;
+  uint8_t* out = mark.data();
   const int max_steps = s.nx + s.ny + s.nz + 3;
   for (int n = 0; n < max_steps; ++n) {
-    if (!inside(s, v[0], v[1], v[2]) || v == end_voxel) return;
-    mark[s.index(v[0], v[1], v[2])] = 1;
-    const size_t k = t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
-    if (t_max[k] > t1) return;
-    v[k] += step[k];
-    t_max[k] += t_delta[k];
+    if (!inside(s, x, y, z) || (x == ex && y == ey && z == ez)) return;
+    out[at] = 1;
+    // The axis whose boundary comes first; ties go to the later axis.
+    if (tx < ty && tx < tz) {
+      if (tx > t1) return;
+      x += step[0];
+      tx += t_delta[0];
+      at += sx;
+    } else if (!(tx < ty) && ty < tz) {
+      if (ty > t1) return;
+      y += step[1];
+      ty += t_delta[1];
+      at += sy;
+    } else {
+      if (tz > t1) return;
+      z += step[2];
+      tz += t_delta[2];
+      at += sz;
+    }
   }
 }
 

@@ -94,3 +94,39 @@ TEST_CASE("voxelisation of a known cloud: occupancy, free space along the ray, h
   CHECK(cls[g.index(0, 0, 0)] == Ground);
   CHECK(cls[g.index(5, 5, 5)] == Empty);
 }
+
+TEST_CASE("free space of oblique rays: every voxel the segment crosses before its return's voxel", "[ssc]") {
+  const GridSpec g;  // 64 x 64 x 8 voxels of 0.4 m
+  const Vec3 sensor(0.13, -0.07, 1.1);
+  // Rays in every octant, steep and shallow, ending inside the grid, on
+  // the ground and far outside it.
+  for (int k = 0; k < 24; ++k) {
+    const double yaw = 0.37 + 0.5 * k, pitch = -0.6 + 0.05 * k, range = 2.0 + 1.7 * k;
+    const Vec3 end = sensor + range * Vec3(std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw), std::sin(pitch));
+    INFO("ray " << k);
+    for (const uint8_t hit : {uint8_t{1}, uint8_t{0}}) {
+      const std::vector<uint8_t> free = free_space_grid(sensor, {end}, {hit}, g);
+      // The reference: the voxels of points 1e-5 of the segment apart, up to
+      // the first one in the return's voxel (a no-return ray's last voxel is
+      // free too); the segment crosses no voxel for less than that here.
+      std::vector<uint8_t> expected(g.voxel_count(), 0);
+      int ex = -1, ey = -1, ez = -1;
+      const bool end_inside = voxel_of(g, end, ex, ey, ez);
+      const int samples = 100000;
+      for (int i = 0; i <= samples; ++i) {
+        const Vec3 p = sensor + (end - sensor) * (static_cast<double>(i) / samples);
+        int x, y, z;
+        if (!voxel_of(g, p, x, y, z)) continue;
+        if (hit && end_inside && x == ex && y == ey && z == ez) break;
+        expected[g.index(x, y, z)] = 1;
+      }
+      int differ = 0, marked = 0;
+      for (size_t v = 0; v < free.size(); ++v) {
+        differ += free[v] != expected[v];
+        marked += free[v];
+      }
+      INFO("hit " << int(hit) << ", marked " << marked);
+      CHECK(differ == 0);
+    }
+  }
+}
