@@ -32,7 +32,7 @@ void ReboundParams::describe(ParamTable& t) {
         "with lambda_c up to 2)", 0, 100);
   t.add("max_reallocations", max_reallocations, "time-reallocation rounds per plan (EGO: 1)", 0, 100);
   t.add("reallocation_check", reallocation_check,
-        "what triggers time reallocation: the sampled |v| and |a|, or EGO's per-axis control hull "
+        "what triggers time reallocation: the curve's peak |v| and |a|, or EGO's per-axis control hull "
         "(EGO: hull_per_axis)", {"sampled_norm", "hull_per_axis"});
   t.add("reallocation_stretch", reallocation_stretch,
         "how time is stretched: EGO's lengthenTime (the first knots kept, the interior stretched) or "

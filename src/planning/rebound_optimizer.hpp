@@ -32,7 +32,7 @@ struct ReboundParams {
   int max_collision_doublings = 2;    // re-solves with lambda_collision doubled after a colliding result (EGO: 2, lambda_c up to 2)
   int max_reallocations = 1;          // time-reallocation + refine rounds per plan (EGO: 1)
   // How the reallocation measures the need to stretch and how it stretches
-  // (TimeReallocationParams). The check stays the sampled |v| and |a|: EGO's
+  // (TimeReallocationParams). The check stays the curve's peak |v| and |a|: EGO's
   // per-axis hull lets a diagonal ask for up to sqrt(2) v_max, which the
   // robot here (like any airframe with a speed limit) cannot fly.
   std::string reallocation_check = "sampled_norm";

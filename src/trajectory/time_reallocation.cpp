@@ -65,7 +65,7 @@ double hull_feasibility_ratio(const UniformBspline& spline, const TimeReallocati
 namespace {
 
 /// Whether and by how much to stretch: EGO's per-axis hull test, or the
-/// sampled peak |v| and |a| against the robot's (Euclidean) limits.
+/// peak |v| and |a| against the robot's (Euclidean) limits.
 TimeReallocation stretch_needed(const UniformBspline& spline, const TimeReallocationParams& params) {
   TimeReallocation out;
   if (params.check == "hull_per_axis") {
@@ -76,7 +76,7 @@ TimeReallocation stretch_needed(const UniformBspline& spline, const TimeRealloca
     if (out.stretched) out.ratio = ratio;
     return out;
   }
-  out.v_peak = spline.max_velocity(params.samples_per_segment);
+  out.v_peak = spline.max_velocity();
   out.a_peak = spline.max_acceleration();
   const bool too_fast = out.v_peak > params.v_max * (1.0 + params.tolerance);
   const bool too_hard = out.a_peak > params.a_max * (1.0 + params.tolerance);

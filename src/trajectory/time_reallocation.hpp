@@ -1,8 +1,9 @@
 // Time reallocation of EGO-Planner's refinement step: when the spline exceeds
 // its velocity or acceleration limit, the knot intervals are stretched and
 // the spline is resampled. How the need is measured (`check`): EGO's
-// checkFeasibility on the per-axis control hull, or the sampled peak |v| and
-// |a| on the curve. How time is stretched (`stretch`): EGO's lengthenTime,
+// checkFeasibility on the per-axis control hull, or the peak |v| and |a| on
+// the curve ('sampled_norm', a name kept from when the peak speed was
+// searched by sampling; both peaks are exact now). How time is stretched (`stretch`): EGO's lengthenTime,
 // which keeps the first knots and stretches the interior, or every interval
 // alike.
 #pragma once
@@ -19,16 +20,13 @@ struct TimeReallocationParams {
   double v_max = 2.0;              // m/s
   double a_max = 3.0;              // m/s^2
   double tolerance = 0.05;         // stretch only beyond (1 + tolerance) x limit
-  int samples_per_segment = 16;    // speed samples per segment before refining
   std::string check = "sampled_norm";  // "sampled_norm" or "hull_per_axis" (EGO's checkFeasibility)
   std::string stretch = "uniform";     // "uniform" or "lengthen_interior" (EGO's lengthenTime)
   void describe(ParamTable& t) {
     t.add("v_max", v_max, "velocity limit [m/s]", 1e-6, 1e3);
     t.add("a_max", a_max, "acceleration limit [m/s^2]", 1e-6, 1e4);
     t.add("tolerance", tolerance, "relative excess over a limit that triggers reallocation", 0, 10);
-    t.add("samples_per_segment", samples_per_segment,
-          "speed samples per segment for the peak-speed search", 1, 1000);
-    t.add("check", check, "the need to stretch: sampled |v| and |a|, or EGO's per-axis hull",
+    t.add("check", check, "the need to stretch: the peak |v| and |a|, or EGO's per-axis hull",
           {"sampled_norm", "hull_per_axis"});
     t.add("stretch", stretch, "every interval alike, or EGO's lengthenTime (interior only)",
           {"uniform", "lengthen_interior"});

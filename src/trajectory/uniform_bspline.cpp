@@ -8,9 +8,32 @@ namespace ranav {
 
 namespace {
 
-// Golden-section steps for the per-segment speed maximum: the bracket shrinks
-// by 0.618 per step, 60 steps reach double precision of s.
-constexpr int kGoldenSteps = 60;
+// Bisection steps for a root of the speed's derivative: the bracket halves
+// per step, 54 steps from [0, 1] reach double precision of s.
+constexpr int kBisectionSteps = 54;
+
+// The roots of c2 s^2 + c1 s + c0 strictly inside (0, 1), ascending; returns
+// how many were written to `out`.
+int roots_in_unit(double c2, double c1, double c0, double out[2]) {
+  double r[2];
+  int n = 0;
+  if (c2 == 0.0) {
+    if (c1 != 0.0) r[n++] = -c0 / c1;
+  } else {
+    const double disc = c1 * c1 - 4.0 * c2 * c0;
+    if (disc >= 0.0) {
+      // The stable form: q has the sign of c1, so no cancellation.
+      const double q = -0.5 * (c1 + std::copysign(std::sqrt(disc), c1));
+      r[n++] = q / c2;
+      if (q != 0.0) r[n++] = c0 / q;
+    }
+  }
+  if (n == 2 && r[1] < r[0]) std::swap(r[0], r[1]);
+  int kept = 0;
+  for (int i = 0; i < n; ++i)
+    if (r[i] > 0.0 && r[i] < 1.0 && (kept == 0 || r[i] > out[kept - 1])) out[kept++] = r[i];
+  return kept;
+}
 
 }  // namespace
 
@@ -128,42 +151,37 @@ double UniformBspline::max_acceleration_hull() const {
   return acceleration_control_points().colwise().norm().maxCoeff();
 }
 
-double UniformBspline::max_velocity(int samples_per_segment) const {
-  const int n = std::max(samples_per_segment, 1);
+double UniformBspline::max_velocity() const {
+  // On segment k the velocity is the quadratic B-spline of V_k, V_k+1, V_k+2:
+  // v(s) = A + B s + C s^2, so |v|^2 is a quartic whose derivative 2 v.v' is
+  // the cubic g below, and |v| peaks at s = 0, s = 1 or a root of g. The
+  // stationary points of g cut [0, 1] into pieces on which g is monotone; a
+  // piece whose ends differ in sign holds one root, found by bisection.
+  const ControlPoints v = velocity_control_points();
   double best = 0.0;
   for (int k = 0; k < num_segments(); ++k) {
-    const double tk = t0_ + k * ts_;
-    auto speed2 = [&](double s) { return velocity(tk + s * ts_).squaredNorm(); };
-    int i_best = 0;
-    double v_best = -1.0;
-    for (int i = 0; i <= n; ++i) {
-      const double v = speed2(static_cast<double>(i) / n);
-      if (v > v_best) {
-        v_best = v;
-        i_best = i;
+    const Vec2 a = 0.5 * (v.col(k) + v.col(k + 1)), b = v.col(k + 1) - v.col(k);
+    const Vec2 c = 0.5 * (v.col(k) - 2.0 * v.col(k + 1) + v.col(k + 2));
+    const double g3 = 2.0 * c.dot(c), g2 = 3.0 * b.dot(c), g1 = b.dot(b) + 2.0 * a.dot(c), g0 = a.dot(b);
+    const auto g = [&](double s) { return ((g3 * s + g2) * s + g1) * s + g0; };
+    const auto speed2 = [&](double s) { return (a + s * (b + s * c)).squaredNorm(); };
+    double cuts[4] = {0.0, 0.0, 0.0, 0.0};
+    int n = 1 + roots_in_unit(3.0 * g3, 2.0 * g2, g1, cuts + 1);
+    cuts[n++] = 1.0;
+    for (int i = 0; i < n; ++i) best = std::max(best, speed2(cuts[i]));
+    for (int i = 0; i + 1 < n; ++i) {
+      double lo = cuts[i], hi = cuts[i + 1];
+      const double g_lo = g(lo), g_hi = g(hi);
+      if (!((g_lo < 0.0 && g_hi > 0.0) || (g_lo > 0.0 && g_hi < 0.0))) continue;
+      for (int it = 0; it < kBisectionSteps; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        if ((g(mid) > 0.0) == (g_lo > 0.0))
+          lo = mid;
+        else
+          hi = mid;
       }
+      best = std::max(best, speed2(0.5 * (lo + hi)));
     }
-    // Refine inside the two sample intervals around the best sample.
-    double lo = std::max(0.0, (i_best - 1.0) / n), hi = std::min(1.0, (i_best + 1.0) / n);
-    const double g = 0.5 * (std::sqrt(5.0) - 1.0);
-    double a = hi - g * (hi - lo), b = lo + g * (hi - lo);
-    double fa = speed2(a), fb = speed2(b);
-    for (int it = 0; it < kGoldenSteps; ++it) {
-      if (fa > fb) {
-        hi = b;
-        b = a;
-        fb = fa;
-        a = hi - g * (hi - lo);
-        fa = speed2(a);
-      } else {
-        lo = a;
-        a = b;
-        fa = fb;
-        b = lo + g * (hi - lo);
-        fb = speed2(b);
-      }
-    }
-    best = std::max({best, v_best, fa, fb});
   }
   return std::sqrt(best);
 }

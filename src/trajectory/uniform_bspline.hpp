@@ -65,10 +65,9 @@ class UniformBspline : public Trajectory {
   double max_velocity_hull() const;
   /// Upper bound on |a| over the spline: max |A_i| (convex hull property).
   double max_acceleration_hull() const;
-  /// max |v| over the spline: `samples_per_segment` samples on each segment,
-  /// then a golden-section refinement around the best (|v|^2 is a quartic
-  /// with at most one interior maximum per segment).
-  double max_velocity(int samples_per_segment) const;
+  /// max |v| over the spline, exact to rounding: on each segment |v|^2 is a
+  /// quartic, which peaks at an end or at a root of its cubic derivative.
+  double max_velocity() const;
   /// max |a| over the spline, exact: a is linear on each segment, so |a|
   /// peaks at a knot.
   double max_acceleration() const;

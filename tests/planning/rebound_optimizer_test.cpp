@@ -38,7 +38,7 @@ TEST_CASE("rebound pushes a spline out of an obstacle to about dist0", "[plannin
   // 2.080 m/s here with the Nocedal-Wright search, 2.102 with Moré-Thuente,
   // 2.121 with EGO's march for p. The bound is the one the closed-loop
   // conformance test allows the released back end's reference (10 %).
-  CHECK(s.max_velocity(16) <= 1.10 * prob.v_max);
+  CHECK(s.max_velocity() <= 1.10 * prob.v_max);
   CHECK(s.max_acceleration() <= 1.05 * prob.a_max);
 }
 

@@ -88,12 +88,42 @@ TEST_CASE("peak speed and acceleration: hull bounds, sampled and exact values", 
     v_dense = std::max(v_dense, sp.velocity(t).norm());
     a_dense = std::max(a_dense, sp.acceleration(t).norm());
   }
-  const double v_exact = sp.max_velocity(16);
+  const double v_exact = sp.max_velocity();
   CHECK(v_exact >= v_dense - 1e-12);
   CHECK(v_exact <= v_dense + 1e-5);
   CHECK(sp.max_acceleration() == Approx(a_dense).epsilon(1e-9));
   CHECK(sp.max_velocity_hull() >= v_exact);
   CHECK(sp.max_acceleration_hull() >= sp.max_acceleration() - 1e-12);
+}
+
+TEST_CASE("the peak speed is the maximum of |v| over every segment, ends and interior", "[bspline]") {
+  // Random splines, a straight line at constant speed, one that stops and
+  // one with a speed peak inside a segment, each against dense samples.
+  std::vector<UniformBspline> splines;
+  RandomStream rng(12);
+  for (int i = 0; i < 40; ++i) splines.emplace_back(random_points(rng, 4 + i % 9, 0.5 + i % 5), 0.1 + 0.05 * (i % 7), 0.0);
+  ControlPoints line(2, 6), still(2, 5), bump(2, 4);
+  for (int i = 0; i < 6; ++i) line.col(i) = Vec2(0.3 * i, -0.1 * i);
+  still.colwise() = Vec2(1.0, 2.0);
+  // V = 0, (2, 0), 0: v(s) = (1 + 2 s - 2 s^2) (1, 0), from 1 m/s at the
+  // ends to 1.5 m/s at s = 0.5.
+  bump << 0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0;
+  splines.emplace_back(line, 0.2, 0.0);
+  splines.emplace_back(still, 0.2, 0.0);
+  splines.emplace_back(bump, 0.5, 0.0);
+  for (size_t n = 0; n < splines.size(); ++n) {
+    const UniformBspline& sp = splines[n];
+    double v_dense = 0.0;
+    const int samples = 20000 * sp.num_segments();
+    for (int i = 0; i <= samples; ++i) v_dense = std::max(v_dense, sp.velocity(sp.duration() * i / samples).norm());
+    INFO("spline " << n);
+    CHECK(sp.max_velocity() >= v_dense - 1e-12);
+    CHECK(sp.max_velocity() <= v_dense * (1 + 1e-8) + 1e-12);
+  }
+  CHECK(splines[40].max_velocity() == Approx(std::hypot(0.3, 0.1) / 0.2).epsilon(1e-14));
+  CHECK(splines[41].max_velocity() == 0.0);
+  CHECK(splines[42].max_velocity() == Approx(1.5).epsilon(1e-14));
+  CHECK(splines[42].velocity(0.0).norm() == Approx(1.0));
 }
 
 TEST_CASE("Trajectory interface clamps outside the interval", "[bspline]") {
@@ -149,10 +179,10 @@ TEST_CASE("time reallocation brings velocity and acceleration within limits", "[
     const TimeReallocation r = reallocate_time(sp, params);
     REQUIRE(r.stretched);  // random control points 0.24 s apart are far too fast
     CHECK(sp.ts() == Approx(ts0 * r.ratio));
-    CHECK(sp.max_velocity(16) <= params.v_max * (1 + 1e-6));
+    CHECK(sp.max_velocity() <= params.v_max * (1 + 1e-6));
     CHECK(sp.max_acceleration() <= params.a_max * (1 + 1e-6));
     // the binding limit is reached: no more time than needed
-    const bool at_v = sp.max_velocity(16) >= params.v_max * (1 - 1e-6);
+    const bool at_v = sp.max_velocity() >= params.v_max * (1 - 1e-6);
     const bool at_a = sp.max_acceleration() >= params.a_max * (1 - 1e-6);
     CHECK((at_v || at_a));
     // a second pass leaves a feasible spline alone

@@ -107,7 +107,7 @@ TEST_CASE("a path becomes a trajectory from the current state to rest at its end
   CHECK((traj.acceleration(4.0) - st.a).norm() < 0.2 * st.a.norm());
   CHECK((traj.position(traj.end_time()) - path.back()).norm() < 0.01);
   CHECK(traj.velocity(traj.end_time()).norm() < 1e-3);
-  CHECK(traj.max_velocity(16) <= lim.v_max * (1 + p.limit_tolerance) + 1e-9);
+  CHECK(traj.max_velocity() <= lim.v_max * (1 + p.limit_tolerance) + 1e-9);
   CHECK(traj.max_acceleration() <= lim.a_max * (1 + p.limit_tolerance) + 1e-9);
   // Corners are rounded inside the allowed deviation (plus a little fit error).
   double worst = 0.0;
@@ -127,7 +127,7 @@ TEST_CASE("a path becomes a trajectory from the current state to rest at its end
   const UniformBspline stop = path_to_trajectory({Vec2(0, 0)}, st, lim, p);
   CHECK((stop.position(stop.end_time()) - Vec2(0, 0)).norm() < 0.01);
   CHECK(stop.velocity(stop.end_time()).norm() < 1e-3);
-  CHECK(stop.max_velocity(16) <= lim.v_max * (1 + p.limit_tolerance) + 1e-9);
+  CHECK(stop.max_velocity() <= lim.v_max * (1 + p.limit_tolerance) + 1e-9);
   CHECK(stop.max_acceleration() <= lim.a_max * (1 + p.limit_tolerance) + 1e-9);
 }
 
