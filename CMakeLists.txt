@@ -152,10 +152,15 @@ endfunction()
 # OBJECTS of the given OBJECT modules and links LIBS; ranav's own symbols
 # come from the executable (ENABLE_EXPORTS), so they exist once per process.
 function(ranav_runtime_module name)
-  cmake_parse_arguments(M "" "" "OBJECTS;LIBS" ${ARGN})
+  cmake_parse_arguments(M "" "EXCLUDE" "OBJECTS;LIBS" ${ARGN})
   add_library(${name} MODULE)
+  # EXCLUDE: a regular expression of further object files to leave out.
+  set(excluded "${RANAV_EXECUTABLE_OBJECTS}")
+  if(M_EXCLUDE)
+    set(excluded "${excluded}|${M_EXCLUDE}")
+  endif()
   foreach(o IN LISTS M_OBJECTS)
-    target_sources(${name} PRIVATE $<FILTER:$<TARGET_OBJECTS:${o}>,EXCLUDE,${RANAV_EXECUTABLE_OBJECTS}>)
+    target_sources(${name} PRIVATE $<FILTER:$<TARGET_OBJECTS:${o}>,EXCLUDE,${excluded}>)
   endforeach()
   target_link_libraries(${name} PRIVATE ${M_LIBS})
   set_target_properties(${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
@@ -191,7 +196,7 @@ ranav_module(suite       src/suite       DEPS ranav_world ranav_metrics ranav_se
 # render/ (OpenCV, OSMesa) and src/completion/ (libtorch) are built as
 # position-independent objects for the runtime modules ranav_figures and
 # ranav_network below, not linked into ranav.
-ranav_module(render      render OBJECT DEPS ranav_sim ${OpenCV_LIBS} PkgConfig::OSMESA)
+ranav_module(render      render OBJECT DEPS ranav_sim ${OpenCV_LIBS} PNG::PNG PkgConfig::OSMESA)
 # The SSC data side (procedural scenes, ground truth, dataset files) reads
 # the world; the network beside it does not.
 ranav_module(completion_data src/completion/data DEPS ranav_world ranav_sensing ranav_perception ranav_metrics)
@@ -222,7 +227,15 @@ get_property(ranav_static_modules GLOBAL PROPERTY RANAV_STATIC_MODULES)
 string(REPLACE ";" "," ranav_static_modules "${ranav_static_modules}")
 set_target_properties(ranav PROPERTIES ENABLE_EXPORTS ON
                       LINK_LIBRARY_OVERRIDE "WHOLE_ARCHIVE,${ranav_static_modules}")
-ranav_runtime_module(ranav_figures OBJECTS ranav_render ranav_app_figures LIBS ${OpenCV_LIBS} PkgConfig::OSMESA)
+# Two modules from the same objects: ranav_figures, the drawing other
+# commands do (reproduce, pathbench, perceive, leaderboard), without the
+# video and OpenCV's codec libraries (about 50 MB resident); and
+# ranav_render_command, the command render with its videos.
+ranav_runtime_module(ranav_figures OBJECTS ranav_render ranav_app_figures
+                     EXCLUDE "/(video|cmd_render|render_command_entry)\\.cpp\\.o$"
+                     LIBS opencv_core opencv_imgproc PNG::PNG PkgConfig::OSMESA)
+ranav_runtime_module(ranav_render_command OBJECTS ranav_render ranav_app_figures EXCLUDE "/figures_entry\\.cpp\\.o$"
+                     LIBS ${OpenCV_LIBS} PNG::PNG PkgConfig::OSMESA)
 ranav_runtime_module(ranav_network OBJECTS ranav_completion ranav_app_network LIBS torch)
 
 # ---- out-of-tree planners: the ABI header as a CMake package -------------------
@@ -240,7 +253,7 @@ set_target_properties(straight_plugin PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAK
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS ranav RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(TARGETS ranav_figures ranav_network LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/ranav)
+install(TARGETS ranav_figures ranav_render_command ranav_network LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/ranav)
 install(TARGETS ranav_planner_abi EXPORT ranavTargets)
 install(FILES src/plugin/ranav_planner.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ranav)
 install(FILES src/plugin/exec_protocol.schema.json src/plugin/python/ranav_planner.py

@@ -6,6 +6,7 @@
 #include "common/error.hpp"
 #include "common/file_io.hpp"
 #include "render/path_figures.hpp"
+#include "render/png.hpp"
 #include "render/top_down.hpp"
 
 namespace ranav {

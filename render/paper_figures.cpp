@@ -8,6 +8,7 @@
 #include "common/error.hpp"
 #include "common/file_io.hpp"
 #include "render/path_figures.hpp"
+#include "render/png.hpp"
 #include "render/scene3d.hpp"
 #include "render/top_down.hpp"
 

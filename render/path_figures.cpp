@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
@@ -266,12 +265,6 @@ cv::Mat draw_path_comparison(const Grid2D<uint8_t>& cells, const std::vector<Fig
   items.push_back({"goal", [&img, r](cv::Point at) { cv::circle(img, at + cv::Point(17, 0), r, kRed, cv::FILLED, cv::LINE_AA); }});
   draw_legend(img, f, items);
   return img;
-}
-
-std::string encode_png(const cv::Mat& image) {
-  std::vector<uchar> buf;
-  if (!cv::imencode(".png", image, buf)) throw std::runtime_error("encode_png: OpenCV could not encode the image");
-  return std::string(buf.begin(), buf.end());
 }
 
 }  // namespace ranav

@@ -60,7 +60,4 @@ cv::Mat draw_path_comparison(const Grid2D<uint8_t>& static_cells, const std::vec
                              Cell start, Cell goal, const std::vector<FigurePath>& paths, const std::string& title,
                              const GridFigureStyle& style = {});
 
-/// The image as PNG bytes.
-std::string encode_png(const cv::Mat& image);
-
 }  // namespace ranav

@@ -4,11 +4,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
-#include <stdexcept>
 
+#include "common/file_io.hpp"
 #include "render/gl_context.hpp"
+#include "render/png.hpp"
 #include "render/scene3d.hpp"
 #include "render/top_down.hpp"
 
@@ -72,8 +72,7 @@ VideoResult write_trial_video(const TrialTrace& trace, const std::string& stem, 
   for (size_t i : frames) {
     char name[32];
     std::snprintf(name, sizeof name, "/frame_%05d.png", res.frames);
-    if (!cv::imwrite(res.path + name, frame_image(i)))
-      throw std::runtime_error(res.path + name + ": cannot write the frame");
+    write_file_atomic(res.path + name, encode_png(frame_image(i)));
     ++res.frames;
   }
   return res;

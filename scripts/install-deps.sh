@@ -3,7 +3,7 @@
 set -euo pipefail
 packages=(build-essential cmake pkg-config git
   libeigen3-dev libbox2d-dev libopencv-dev nlohmann-json3-dev catch2
-  libosmesa6-dev liblbfgspp-dev libcli11-dev libbenchmark-dev
+  libosmesa6-dev libpng-dev liblbfgspp-dev libcli11-dev libbenchmark-dev
   libtorch-dev
   clang-14 libclang-rt-14-dev
   python3 python3-jsonschema)

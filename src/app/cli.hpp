@@ -34,7 +34,7 @@ void register_pathbench(CLI::App& app, int& exit_code);
 void register_dataset(CLI::App& app, int& exit_code);
 void register_reproduce(CLI::App& app, int& exit_code);
 void register_crowdbench(CLI::App& app, int& exit_code);
-/// Compiled into the runtime modules: render into ranav_figures
+/// Compiled into the runtime modules: render into ranav_render_command
 /// (src/app/figures/), train, eval-ssc and perceive into ranav_network
 /// (src/app/network/).
 void register_render(CLI::App& app, int& exit_code);

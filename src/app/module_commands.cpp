@@ -10,7 +10,7 @@ namespace {
 
 const std::vector<ModuleCommand>& module_commands() {
   static const std::vector<ModuleCommand> commands{
-      {"render", "ranav_figures", "Pictures of a results folder: top-down, 3-D, video, charts"},
+      {"render", "ranav_render_command", "Pictures of a results folder: top-down, 3-D, video, charts"},
       {"train", "ranav_network", "Train the semantic scene completion network (LMSCNet) on an SSC dataset"},
       {"eval-ssc", "ranav_network",
        "Evaluate semantic scene completion models (and the raw scan) on an SSC dataset: ssc.csv, ssc.md"},

@@ -11,7 +11,7 @@ namespace ranav {
 
 struct ModuleCommand {
   const char* name;
-  const char* module;       // runtime module holding the command: ranav_network or ranav_figures
+  const char* module;       // runtime module holding the command: ranav_network or ranav_render_command
   const char* description;  // as `ranav --help` lists it
 };
 

@@ -36,8 +36,22 @@ TEST_CASE("ranav --help, validate and a trial without learned perception load ne
     CHECK_FALSE(mentions(log, "libOSMesa"));
   }
   // `render --help` and `train --help` are the modules' own: they load them.
-  CHECK(mentions(loaded_objects("render --help"), "libranav_figures.so"));
+  CHECK(mentions(loaded_objects("render --help"), "libranav_render_command.so"));
   CHECK(mentions(loaded_objects("train --help"), "libtorch"));
+}
+
+TEST_CASE("the figures of other commands load no video or image codec library", "[app][runtime_module]") {
+  // OpenCV's imgcodecs and videoio bring GDAL, GStreamer and FFmpeg, about
+  // 50 MB resident: only `render` (videos) needs them.
+  const fs::path out = test::scratch_dir("runtime_module_figures");
+  const std::string log = loaded_objects("pathbench --maps 2 --jobs 1 --out " + out.string());
+  INFO(log.substr(0, 4000));
+  REQUIRE(fs::exists(out / "risk_static_5x5.png"));
+  CHECK(mentions(log, "libranav_figures.so"));
+  CHECK(mentions(log, "libOSMesa"));
+  CHECK_FALSE(mentions(log, "libopencv_imgcodecs"));
+  CHECK_FALSE(mentions(log, "libopencv_videoio"));
+  CHECK_FALSE(mentions(log, "libgdal"));
 }
 
 TEST_CASE("the module commands run from the build tree whatever the working directory", "[app][runtime_module]") {
@@ -65,5 +79,5 @@ TEST_CASE("a ranav without its modules names the missing file and exits 3", "[ap
   const test::CliResult render = run("render results/paper/closed_loop --charts --out " + (dir / "charts").string());
   INFO(render.output);
   CHECK(render.code == 3);
-  CHECK(mentions(render.output, "libranav_figures.so"));
+  CHECK(mentions(render.output, "libranav_render_command.so"));
 }

@@ -9,7 +9,6 @@
 #include <iostream>
 #include <memory>
 #include <set>
-#include <opencv2/imgcodecs.hpp>
 
 #include "app/cli.hpp"
 #include "app/module_commands.hpp"
@@ -18,6 +17,7 @@
 #include "metrics/summary.hpp"
 #include "render/charts.hpp"
 #include "render/paper_figures.hpp"
+#include "render/png.hpp"
 #include "render/results_folder.hpp"
 #include "render/scene3d.hpp"
 #include "render/top_down.hpp"
@@ -52,7 +52,7 @@ class Stopwatch {
 };
 
 void write_png(const std::string& path, const cv::Mat& img, const Stopwatch& sw) {
-  if (!cv::imwrite(path, img)) throw std::runtime_error(path + ": cannot write the image");
+  write_file_atomic(path, encode_png(img));
   std::cout << "wrote " << path << " (" << static_cast<long>(sw.ms()) << " ms)\n";
 }
 

@@ -1,11 +1,11 @@
-// The entry points of the runtime module ranav_figures (figures_module.hpp).
-#include "app/cli.hpp"
+// The entry point of the runtime module ranav_figures (figures_module.hpp).
 #include "app/figures/pathbench_figures.hpp"
 #include "app/figures_module.hpp"
 #include "common/file_io.hpp"
 #include "render/results_folder.hpp"
 #include "render/charts.hpp"
 #include "render/path_figures.hpp"
+#include "render/png.hpp"
 #include "render/ssc_figures.hpp"
 
 namespace ranav {
@@ -49,7 +49,5 @@ const ranav::FigureWriter* ranav_figures_module(int version) {
   static const ranav::OpenCvFigureWriter writer;
   return &writer;
 }
-
-int ranav_module_main(int argc, char** argv) { return ranav::run_commands(argc, argv, {ranav::register_render}); }
 
 }

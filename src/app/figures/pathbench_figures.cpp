@@ -10,6 +10,7 @@
 #include "common/file_io.hpp"
 #include "pathbench/rastar_step_planner.hpp"
 #include "render/path_figures.hpp"
+#include "render/png.hpp"
 
 namespace ranav {
 namespace {
