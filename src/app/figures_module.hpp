@@ -1,7 +1,8 @@
-// The figures (OpenCV and OSMesa) as the rest of ranav reaches them: the
-// runtime module ranav_figures (runtime_module.hpp), loaded the first time a
-// command draws. The module holds render/, the figure code of the commands
-// (src/app/figures/) and the command render.
+// The figures (OpenCV's core, libpng and OSMesa) as the rest of ranav
+// reaches them: the runtime module ranav_figures (runtime_module.hpp), loaded
+// the first time a command draws. The module holds render/ but its videos and
+// the figure code of the commands (src/app/figures/); the command render, the
+// one that writes videos, is the module ranav_render_command.
 #pragma once
 #include <cstdint>
 #include <string>
