@@ -49,7 +49,7 @@ FailureRenders render_failures(const ResultsFolder& folder, const std::string& o
     const TrialRecord* expected = r.trajectory_hash.empty() ? nullptr : &r;
     const TrialTrace trace = resimulate(*variant, folder.master_seed, r.planner, r.trial, params, expected);
     const std::string path = (std::filesystem::path(out_dir) / failure_png_name(folder, r)).string();
-    write_file_atomic(path, encode_png(render_top_down_trial(trace, params)));
+    write_png(path, render_top_down_trial(trace, params));
     out.files.push_back(path);
   }
   out.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

@@ -96,14 +96,13 @@ PaperFigures write_paper_figures(const ResultsFolder& folder, const std::string&
   out.overview_png = paper_3d_png_name(scenario, spec);
   {
     const auto t0 = std::chrono::steady_clock::now();
-    write_file_atomic((fs::path(out_dir) / out.top_png).string(), encode_png(render_top_down_comparison(both, params)));
+    write_png((fs::path(out_dir) / out.top_png).string(), render_top_down_comparison(both, params));
     out.top_ms = ms_since(t0);
   }
   {
     const auto t0 = std::chrono::steady_clock::now();
     const size_t last = traces[0].frames.empty() ? 0 : traces[0].frames.size() - 1;
-    write_file_atomic((fs::path(out_dir) / out.overview_png).string(),
-                      encode_png(render_3d(both, last, Camera3D::Overview, params)));
+    write_png((fs::path(out_dir) / out.overview_png).string(), render_3d(both, last, Camera3D::Overview, params));
     out.overview_ms = ms_since(t0);
   }
   return out;

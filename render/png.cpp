@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "common/file_io.hpp"
+
 namespace ranav {
 namespace {
 
@@ -56,5 +58,7 @@ std::string encode_png(const cv::Mat& image) {
                              std::to_string(image.rows) + " image");
   return out;
 }
+
+void write_png(const std::string& path, const cv::Mat& image) { write_file_atomic(path, encode_png(image)); }
 
 }  // namespace ranav

@@ -12,4 +12,7 @@ namespace ranav {
 /// libpng fails.
 std::string encode_png(const cv::Mat& image);
 
+/// The image as the PNG file `path`, written atomically (write_file_atomic).
+void write_png(const std::string& path, const cv::Mat& image);
+
 }  // namespace ranav

@@ -6,7 +6,6 @@
 #include <memory>
 #include <opencv2/videoio.hpp>
 
-#include "common/file_io.hpp"
 #include "render/gl_context.hpp"
 #include "render/png.hpp"
 #include "render/scene3d.hpp"
@@ -72,7 +71,7 @@ VideoResult write_trial_video(const TrialTrace& trace, const std::string& stem, 
   for (size_t i : frames) {
     char name[32];
     std::snprintf(name, sizeof name, "/frame_%05d.png", res.frames);
-    write_file_atomic(res.path + name, encode_png(frame_image(i)));
+    write_png(res.path + name, frame_image(i));
     ++res.frames;
   }
   return res;

@@ -52,7 +52,7 @@ class Stopwatch {
 };
 
 void write_png(const std::string& path, const cv::Mat& img, const Stopwatch& sw) {
-  write_file_atomic(path, encode_png(img));
+  ranav::write_png(path, img);
   std::cout << "wrote " << path << " (" << static_cast<long>(sw.ms()) << " ms)\n";
 }
 

@@ -1,7 +1,6 @@
 // The entry point of the runtime module ranav_figures (figures_module.hpp).
 #include "app/figures/pathbench_figures.hpp"
 #include "app/figures_module.hpp"
-#include "common/file_io.hpp"
 #include "render/results_folder.hpp"
 #include "render/charts.hpp"
 #include "render/path_figures.hpp"
@@ -11,7 +10,6 @@
 namespace ranav {
 namespace {
 
-void write_png(const std::string& path, const cv::Mat& image) { write_file_atomic(path, encode_png(image)); }
 
 class OpenCvFigureWriter : public FigureWriter {
  public:

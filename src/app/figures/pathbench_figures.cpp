@@ -7,7 +7,6 @@
 
 #include <cstdio>
 
-#include "common/file_io.hpp"
 #include "pathbench/rastar_step_planner.hpp"
 #include "render/path_figures.hpp"
 #include "render/png.hpp"
@@ -52,7 +51,6 @@ FigurePath styled(const std::string& planner, const std::vector<Cell>& cells) {
   return p;
 }
 
-void write_png(const std::string& path, const cv::Mat& img) { write_file_atomic(path, encode_png(img)); }
 
 }  // namespace
 
