@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 
 #include "common/cell_walk.hpp"
 #include "common/error.hpp"
@@ -63,6 +64,11 @@ LocalOccupancyMap::LocalOccupancyMap(const OccupancyParams& params) : params_(pa
               "occupancy map: map_window_m / map_resolution = " + std::to_string(static_cast<long long>(side)) +
                   " cells a side", "cells");
   cells_ = static_cast<int>(side);
+  // A float l has double(l) > l_occupied exactly when l > the largest float
+  // at or below l_occupied, so the map's cells are compared in float.
+  occupied_above_ = static_cast<float>(params_.l_occupied);
+  if (static_cast<double>(occupied_above_) > params_.l_occupied)
+    occupied_above_ = std::nextafter(occupied_above_, -std::numeric_limits<float>::infinity());
   logodds_ = Grid2D<float>(cells_, cells_, params_.resolution, Vec2::Zero(), 0.0f);
   observed_ = Grid2D<uint8_t>(cells_, cells_, params_.resolution, Vec2::Zero(), 0);
   inflated_ = Grid2D<uint8_t>(cells_, cells_, params_.resolution, Vec2::Zero(), kFree);
@@ -154,27 +160,43 @@ void LocalOccupancyMap::integrate_ego(const Scan& scan) {
   for (const Vec2& p : scan.hidden) mark(p);
 }
 
+namespace {
+
+/// The first x in [x, n) with row[x] > t, or n. Most of a window is free:
+/// eight cells are tested per branch.
+int next_above(const float* row, int x, int n, float t) {
+  for (; x + 8 <= n; x += 8) {
+    int any = 0;
+    for (int k = 0; k < 8; ++k) any |= row[x + k] > t;
+    if (any) break;
+  }
+  while (x < n && !(row[x] > t)) ++x;
+  return x;
+}
+
+}  // namespace
+
 void LocalOccupancyMap::rebuild_inflation() {
   inflated_.fill(kFree);
-  const float* l = logodds_.data().data();
   uint8_t* out = inflated_.data().data();
-  const auto occupied_at = [&](int x, int y) { return l[static_cast<size_t>(y) * cells_ + x] > params_.l_occupied; };
-  for (int y = 0; y < cells_; ++y)
-    for (int x = 0; x < cells_; ++x) {
-      if (!occupied_at(x, y)) continue;
+  for (int y = 0; y < cells_; ++y) {
+    const float* row = logodds_.data().data() + static_cast<size_t>(y) * cells_;
+    for (int x = next_above(row, 0, cells_, occupied_above_); x < cells_;
+         x = next_above(row, x + 1, cells_, occupied_above_)) {
       // A run of occupied cells [x, last] stamps the union of its cells'
       // disks: each disk row widened to the run, clipped to the window.
       int last = x;
-      while (last + 1 < cells_ && occupied_at(last + 1, y)) ++last;
-      for (const DiskRow& row : disk_rows_) {
-        const int iy = y + row.dy;
+      while (last + 1 < cells_ && row[last + 1] > occupied_above_) ++last;
+      for (const DiskRow& disk : disk_rows_) {
+        const int iy = y + disk.dy;
         if (iy < 0 || iy >= cells_) continue;
-        const int ix0 = std::max(0, x - row.half), ix1 = std::min(cells_ - 1, last + row.half);
+        const int ix0 = std::max(0, x - disk.half), ix1 = std::min(cells_ - 1, last + disk.half);
         std::fill(out + static_cast<size_t>(iy) * cells_ + ix0, out + static_cast<size_t>(iy) * cells_ + ix1 + 1,
                   kOccupied);
       }
       x = last;
     }
+  }
   if (bounded_) block_outside_bounds();
 }
 

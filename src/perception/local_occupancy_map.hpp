@@ -78,6 +78,7 @@ class LocalOccupancyMap {
   OccupancyParams params_;
   bool ego_ = false;
   int cells_ = 0;                  // window side in cells
+  float occupied_above_ = 0.0f;    // a cell is occupied when its log-odds exceed this (params_.l_occupied in float)
   int lattice_x_ = 0, lattice_y_ = 0;  // window origin in global lattice cells
   bool placed_ = false;
   Grid2D<float> logodds_;

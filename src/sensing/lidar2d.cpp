@@ -15,6 +15,8 @@ Lidar2D::Lidar2D(const SensorSpec& spec, RandomStream noise) : spec_(spec), nois
   const long beams = std::lround(spec_.fov_deg / spec_.resolution_deg);
   // A full circle would repeat its first beam at +180 degrees.
   ray_count_ = static_cast<int>(std::max(1L, beams + (spec_.fov_deg < 360.0 ? 1 : 0)));
+  directions_.reserve(static_cast<size_t>(ray_count_));
+  for (int i = 0; i < ray_count_; ++i) directions_.push_back(unit(ray_angle(i)));
 }
 
 double Lidar2D::ray_angle(int i) const {
@@ -47,7 +49,7 @@ Scan Lidar2D::scan(const World& world, double t) {
   for (int i = 0; i < ray_count_; ++i) {
     ScanRay& ray = s.rays[static_cast<size_t>(i)];
     ray.angle = ray_angle(i);
-    const Vec2 dir = unit(ray.angle);
+    const Vec2& dir = directions_[static_cast<size_t>(i)];
     const RayHit hit = world.ray_cast(s.origin, s.origin + spec_.range * dir);
     // One draw per beam whether it hits or not, so the noise of a beam does
     // not depend on what the other beams saw.

@@ -4,6 +4,8 @@
 // Gaussian range noise and the hit obstacle's ground-truth id and class on
 // each beam (as in the paper's simulation).
 #pragma once
+#include <vector>
+
 #include "common/rng.hpp"
 #include "scenario/scenario.hpp"
 #include "sensing/scan.hpp"
@@ -38,6 +40,9 @@ class Lidar2D {
   SensorSpec spec_;
   RandomStream noise_;
   int ray_count_ = 0;
+  // unit(ray_angle(i)) per beam: the beams keep their world-frame directions
+  // from scan to scan, so their sines and cosines are taken once.
+  std::vector<Vec2> directions_;
 };
 
 }  // namespace ranav

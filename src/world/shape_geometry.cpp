@@ -10,11 +10,10 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-/// Rotates v by -yaw: world frame to the box's own frame.
-Vec2 to_box_frame(const Vec2& v, double yaw) {
-  const double c = std::cos(yaw), s = std::sin(yaw);
-  return Vec2(c * v.x() + s * v.y(), -s * v.x() + c * v.y());
-}
+/// Rotates v by -yaw, given as its cosine c and sine s: world frame to the box's own frame.
+Vec2 to_box_frame(const Vec2& v, double c, double s) { return Vec2(c * v.x() + s * v.y(), -s * v.x() + c * v.y()); }
+
+Vec2 to_box_frame(const Vec2& v, double yaw) { return to_box_frame(v, std::cos(yaw), std::sin(yaw)); }
 
 Vec2 segment_closest(const Vec2& p, const Vec2& a, const Vec2& b) {
   const Vec2 ab = b - a;
@@ -92,8 +91,10 @@ struct Clip {
 };
 
 double box_entry(const Shape& s, const Vec2& o, const Vec2& d) {
-  const Vec2 lo = to_box_frame(o - s.center, s.yaw);
-  const Vec2 ld = to_box_frame(d, s.yaw);
+  // A ray test per beam and candidate: the rotation's sine and cosine taken once.
+  const double c = std::cos(s.yaw), sn = std::sin(s.yaw);
+  const Vec2 lo = to_box_frame(o - s.center, c, sn);
+  const Vec2 ld = to_box_frame(d, c, sn);
   const double hx = s.half_extent.x(), hy = s.half_extent.y();
   Clip clip;
   clip.plane(Vec2(1, 0), Vec2(hx, 0), lo, ld);

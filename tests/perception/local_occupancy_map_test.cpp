@@ -57,9 +57,13 @@ TEST_CASE("the inflated grid is every cell within the inflation radius of an occ
   const std::vector<SynthObject> world{building(0, Vec2(0.0, 3.5), Vec2(2.0, 0.5)),
                                        building(1, Vec2(-4.0, -3.0), Vec2(1.5, 0.8), 0.6),
                                        person(2, Vec2(2.6, -1.0)), person(3, Vec2(-1.0, -9.7), Vec2::Zero(), 0.2)};
-  for (const std::string mode : {"accumulate", "ego"}) {
+  // Also with a threshold that is no float and a hit that lands a hair above
+  // it (0.1 in float is 0.1 + 1.5e-9): the grid must follow state()'s double comparison.
+  for (const auto& [mode, threshold] : {std::pair<std::string, double>{"accumulate", 0.5}, {"ego", 0.5},
+                                        {"accumulate", 0.1}}) {
     OccupancyParams p = params(mode);
     p.inflation_m = 0.35;
+    if (threshold != 0.5) p.l_hit = p.l_occupied = threshold;
     LocalOccupancyMap map(p);
     map.update(make_scan(world, Vec2::Zero(), 0.0, sensor()));
     const Grid2D<uint8_t> g = map.to_grid();
@@ -78,7 +82,7 @@ TEST_CASE("the inflated grid is every cell within the inflation radius of an occ
       }
       mismatches += near != (g[c] == LocalOccupancyMap::kOccupied);
     }
-    INFO(mode);
+    INFO(mode << ", l_occupied " << p.l_occupied);
     CHECK(mismatches == 0);
   }
 }
