@@ -1,8 +1,10 @@
 #include "completion/lmscnet.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace ranav::completion {
 namespace nn = torch::nn;
@@ -240,6 +242,28 @@ int64_t parameter_count(const torch::nn::Module& m) {
   int64_t n = 0;
   for (const auto& p : m.parameters()) n += p.numel();
   return n;
+}
+
+void best_class_per_voxel(const float* scores, int64_t frames, int64_t classes, int64_t voxels, uint8_t* out) {
+  if (classes < 1 || classes > 256) throw std::invalid_argument("best_class_per_voxel: 1 to 256 classes");
+  for (int64_t f = 0; f < frames; ++f) {
+    const float* s = scores + f * classes * voxels;
+    uint8_t* labels = out + f * voxels;
+    std::fill(labels, labels + voxels, uint8_t{0});
+    std::vector<float> best(s, s + voxels);
+    // Class by class over contiguous rows: a later class wins only when
+    // strictly larger, or a NaN over a number.
+    for (int64_t c = 1; c < classes; ++c) {
+      const float* row = s + c * voxels;
+      for (int64_t v = 0; v < voxels; ++v) {
+        const float x = row[v];
+        if (x > best[v] || (std::isnan(x) && !std::isnan(best[v]))) {
+          best[v] = x;
+          labels[v] = static_cast<uint8_t>(c);
+        }
+      }
+    }
+  }
 }
 
 torch::Tensor frames_to_input(const std::vector<const ssc::SscFrame*>& frames, const ssc::GridSpec& grid,

@@ -163,10 +163,12 @@ std::vector<std::vector<uint8_t>> SscModel::complete(const std::vector<const ssc
     } catch (const std::invalid_argument& e) {
       throw InputError(std::string("SSC model (") + method() + "): " + e.what());
     }
-    const torch::Tensor labels = impl_->net->forward(input, nullptr, true).scores.front().argmax(1).to(torch::kUInt8).contiguous();
+    const torch::Tensor scores = impl_->net->forward(input, nullptr, true).scores.front().contiguous();
     const size_t v = grid().voxel_count();
-    const uint8_t* p = labels.data_ptr<uint8_t>();
-    for (size_t i = 0; i < real; ++i) out.emplace_back(p + i * v, p + (i + 1) * v);
+    std::vector<uint8_t> labels(real * v);
+    best_class_per_voxel(scores.data_ptr<float>(), static_cast<int64_t>(real), scores.size(1), static_cast<int64_t>(v),
+                         labels.data());
+    for (size_t i = 0; i < real; ++i) out.emplace_back(labels.begin() + i * v, labels.begin() + (i + 1) * v);
   }
   return out;
 }

@@ -207,3 +207,34 @@ TEST_CASE("a frame's scores do not depend on the batch it runs in (one frame tak
   CHECK(torch::equal(m.impl().net->forward(batch).scores.front(), together));
   CHECK(m.complete({&frames[0], &frames[1], &frames[2]}, 1) == m.complete({&frames[0], &frames[1], &frames[2]}, 3));
 }
+
+TEST_CASE("the labels of a frame are torch's argmax of its scores: first class on ties, NaN above numbers",
+          "[completion]") {
+  // Scores from a few values, so that ties are common, and a few NaNs.
+  const int64_t frames = 2, classes = 7, voxels = 3 * 5 * 4;
+  RandomStream rng(3, "argmax-test", 0, "scores");
+  torch::Tensor scores = torch::empty({frames, classes, voxels}, torch::kFloat32);
+  float* s = scores.data_ptr<float>();
+  for (int64_t i = 0; i < scores.numel(); ++i) {
+    const double u = rng.uniform(0.0, 1.0);
+    s[i] = u < 0.05 ? std::nanf("") : static_cast<float>(std::floor(u * 4.0)) - 1.0f;
+  }
+  const torch::Tensor expected = scores.argmax(1).to(torch::kUInt8).contiguous();
+  std::vector<uint8_t> labels(static_cast<size_t>(frames * voxels));
+  best_class_per_voxel(s, frames, classes, voxels, labels.data());
+  const uint8_t* e = expected.data_ptr<uint8_t>();
+  int ties = 0, nans = 0, mismatches = 0;
+  for (int64_t f = 0; f < frames; ++f)
+    for (int64_t v = 0; v < voxels; ++v) {
+      const size_t i = static_cast<size_t>(f * voxels + v);
+      mismatches += labels[i] != e[i];
+      std::vector<float> col;
+      for (int64_t c = 0; c < classes; ++c) col.push_back(s[(f * classes + c) * voxels + v]);
+      nans += std::any_of(col.begin(), col.end(), [](float x) { return std::isnan(x); });
+      const float top = *std::max_element(col.begin(), col.end());
+      ties += std::count(col.begin(), col.end(), top) > 1;
+    }
+  REQUIRE(ties > 20);
+  REQUIRE(nans > 20);
+  CHECK(mismatches == 0);
+}
