@@ -8,15 +8,25 @@
 
 namespace ranav {
 
-Lidar2D::Lidar2D(const SensorSpec& spec, RandomStream noise) : spec_(spec), noise_(noise) {
+namespace {
+
+std::vector<Vec2> beam_directions(const Lidar2D& lidar) {
+  std::vector<Vec2> out;
+  out.reserve(static_cast<size_t>(lidar.ray_count()));
+  for (int i = 0; i < lidar.ray_count(); ++i) out.push_back(unit(lidar.ray_angle(i)));
+  return out;
+}
+
+}  // namespace
+
+Lidar2D::Lidar2D(const SensorSpec& spec, RandomStream noise) : spec_(spec), noise_(noise), beams_({}) {
   if (!(spec_.range > 0.0 && spec_.resolution_deg > 0.0 && spec_.fov_deg > 0.0 && spec_.fov_deg <= 360.0 &&
         spec_.rate_hz > 0.0 && spec_.range_noise >= 0.0))
     throw InputError("/sensor: range, fov_deg (<= 360), resolution_deg and rate_hz must be positive");
   const long beams = std::lround(spec_.fov_deg / spec_.resolution_deg);
   // A full circle would repeat its first beam at +180 degrees.
   ray_count_ = static_cast<int>(std::max(1L, beams + (spec_.fov_deg < 360.0 ? 1 : 0)));
-  directions_.reserve(static_cast<size_t>(ray_count_));
-  for (int i = 0; i < ray_count_; ++i) directions_.push_back(unit(ray_angle(i)));
+  beams_ = RayFan(beam_directions(*this));
 }
 
 double Lidar2D::ray_angle(int i) const {
@@ -46,11 +56,12 @@ Scan Lidar2D::scan(const World& world, double t) {
   s.origin = world.robot_position();
   s.range_max = spec_.range;
   s.rays.resize(static_cast<size_t>(ray_count_));
+  const std::vector<RayHit> hits = world.cast_fan(beams_, s.origin, spec_.range);
   for (int i = 0; i < ray_count_; ++i) {
     ScanRay& ray = s.rays[static_cast<size_t>(i)];
     ray.angle = ray_angle(i);
-    const Vec2& dir = directions_[static_cast<size_t>(i)];
-    const RayHit hit = world.ray_cast(s.origin, s.origin + spec_.range * dir);
+    const Vec2& dir = beams_.direction(static_cast<size_t>(i));
+    const RayHit& hit = hits[static_cast<size_t>(i)];
     // One draw per beam whether it hits or not, so the noise of a beam does
     // not depend on what the other beams saw.
     const double noise = spec_.range_noise > 0.0 ? noise_.normal(0.0, spec_.range_noise) : 0.0;

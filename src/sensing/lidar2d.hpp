@@ -9,6 +9,7 @@
 #include "common/rng.hpp"
 #include "scenario/scenario.hpp"
 #include "sensing/scan.hpp"
+#include "world/ray_fan.hpp"
 
 namespace ranav {
 
@@ -41,8 +42,8 @@ class Lidar2D {
   RandomStream noise_;
   int ray_count_ = 0;
   // unit(ray_angle(i)) per beam: the beams keep their world-frame directions
-  // from scan to scan, so their sines and cosines are taken once.
-  std::vector<Vec2> directions_;
+  // from scan to scan, so their sines, cosines and sectors are taken once.
+  RayFan beams_;
 };
 
 }  // namespace ranav

@@ -25,6 +25,7 @@ namespace ranav {
 
 class ContactListener;
 class Crowd;
+class RayFan;
 
 /// Settings of the physics engine.
 struct WorldParams {
@@ -109,6 +110,10 @@ class World {
 
   /// The first obstacle on the segment from -> to (the robot and `skip_obstacle` ignored).
   RayHit ray_cast(const Vec2& from, const Vec2& to, int skip_obstacle = -1) const;
+  /// ray_cast(origin, origin + range * d) for each direction d of `fan`, in
+  /// its order (one sort of the nearby fixtures into the fan's sectors
+  /// instead of a walk of Box2D's tree per ray).
+  std::vector<RayHit> cast_fan(const RayFan& fan, const Vec2& origin, double range) const;
   /// Every obstacle whose Box2D fixture the segment from -> to touches, in
   /// ascending index (candidates for exact 3-D tests; may include grazes).
   std::vector<int> ray_candidates(const Vec2& from, const Vec2& to) const;
