@@ -150,11 +150,21 @@ std::vector<YawAxes> box_yaws(const ClusteringParams& p) {
   return out;
 }
 
+/// False when a closeness score that is `partial` with `left` points to go,
+/// each adding at most `top` (1 / d0), cannot end above `bar`: the rest of the
+/// sum, rounded, exceeds partial + left * top by a relative 1e-10 at most for
+/// fewer than a million points, well inside the 1e-9 allowed here. A yaw given
+/// up this way could not have been chosen: the fit is the one of the full sums.
+bool can_pass(double partial, size_t left, double top, double bar) {
+  return !((partial + static_cast<double>(left) * top) * (1.0 + 1e-9) < bar);
+}
+
 void fit_box(const Scan& scan, const ClusteringParams& p, const std::vector<YawAxes>& yaws, ScanCluster& c) {
   Vec2 best_lo = Vec2::Zero(), best_hi = Vec2::Zero();
   double best_yaw = 0.0;
   const bool closeness = p.box_criterion == "closeness";
   double best_score = -std::numeric_limits<double>::infinity();
+  const double top_term = 1.0 / p.box_closeness_floor_m;  // no point of the closeness score adds more
   std::vector<Vec2> projected(c.rays.size());  // each point in the box axes of one yaw
   for (const YawAxes& y : yaws) {
     Vec2 lo(std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity());
@@ -169,10 +179,16 @@ void fit_box(const Scan& scan, const ClusteringParams& p, const std::vector<YawA
     if (closeness) {
       // Zhang et al. 2017: each point scores 1 / (distance to the nearer of
       // the two box edges it is closest to, floored at d0).
-      for (const Vec2& pr : projected) {
+      const size_t n = projected.size();
+      for (size_t i = 0; i < n; ++i) {
+        const Vec2& pr = projected[i];
         const double d1 = std::min(hi.x() - pr.x(), pr.x() - lo.x());
         const double d2 = std::min(hi.y() - pr.y(), pr.y() - lo.y());
         score += 1.0 / std::max(std::min(d1, d2), p.box_closeness_floor_m);
+        if (i % 16 == 15 && !can_pass(score, n - 1 - i, top_term, best_score + 1e-12)) {
+          score = -std::numeric_limits<double>::infinity();
+          break;
+        }
       }
     } else {
       score = -(hi.x() - lo.x()) * (hi.y() - lo.y());

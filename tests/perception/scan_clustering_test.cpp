@@ -1,4 +1,6 @@
 #include <catch2/catch.hpp>
+#include <cmath>
+#include <limits>
 
 #include "perception/label_noise.hpp"
 #include "perception/scan_clustering.hpp"
@@ -62,6 +64,62 @@ TEST_CASE("a building gets the oriented box of its visible faces", "[perception]
   CHECK(a == Approx(1.5).margin(0.08));
   CHECK(b == Approx(1.0).margin(0.08));
   CHECK((c.center - Vec2(6.0, 0.0)).norm() < 0.1);
+}
+
+namespace {
+
+// The closeness criterion by its definition: every yaw's full score, the
+// first yaw that beats the best by more than 1e-12 wins.
+double best_closeness_yaw(const Scan& scan, const ScanCluster& c, const ClusteringParams& p) {
+  const double step = deg2rad(p.box_yaw_step_deg);
+  const int n_steps = std::max(1, static_cast<int>(std::floor(0.5 * kPi / step)));
+  double best = -std::numeric_limits<double>::infinity(), best_yaw = 0.0;
+  for (int k = 0; k < n_steps; ++k) {
+    const double yaw = k * step;
+    const Vec2 ax = unit(yaw), ay = unit(yaw + 0.5 * kPi);
+    std::vector<Vec2> pr;
+    for (int i : c.rays) pr.push_back(Vec2(scan.rays[i].point.dot(ax), scan.rays[i].point.dot(ay)));
+    Vec2 lo = pr.front(), hi = pr.front();
+    for (const Vec2& q : pr) {
+      lo = lo.cwiseMin(q);
+      hi = hi.cwiseMax(q);
+    }
+    double score = 0.0;
+    for (const Vec2& q : pr)
+      score += 1.0 / std::max(std::min(std::min(hi.x() - q.x(), q.x() - lo.x()), std::min(hi.y() - q.y(), q.y() - lo.y())),
+                              p.box_closeness_floor_m);
+    if (score > best + 1e-12) {
+      best = score;
+      best_yaw = yaw;
+    }
+  }
+  return best_yaw;
+}
+
+}  // namespace
+
+TEST_CASE("a box's yaw is the one of the highest full closeness score", "[perception][clustering]") {
+  // Buildings and vehicles at random poses and sizes, with range noise: long
+  // and short clusters, one face or two.
+  SensorSpec s = sensor();
+  s.range_noise = 0.01;
+  RandomStream rng(11, "clustering", 0, "boxes");
+  const ClusteringParams p;
+  int boxes = 0, mismatches = 0;
+  for (int k = 0; k < 60; ++k) {
+    const Vec2 c(rng.uniform(-7.0, 7.0), rng.uniform(-7.0, 7.0));
+    if (c.norm() < 3.0) continue;
+    SynthObject o = building(0, c, Vec2(rng.uniform(0.3, 2.5), rng.uniform(0.2, 1.5)), rng.uniform(-kPi, kPi));
+    if (k % 2) o.cls = SemanticClass::Vehicle;
+    const Scan scan = make_scan({o}, Vec2::Zero(), 0.0, s, &rng);
+    for (const ScanCluster& cl : cluster_scan(scan, p)) {
+      if (cl.circle) continue;
+      ++boxes;
+      mismatches += cl.yaw != best_closeness_yaw(scan, cl, p);
+    }
+  }
+  REQUIRE(boxes > 40);
+  CHECK(mismatches == 0);
 }
 
 TEST_CASE("objects apart, a person against a wall and one across the scan seam", "[perception][clustering]") {
