@@ -118,6 +118,7 @@ TEST_CASE("a box's yaw is the one of the highest full closeness score", "[percep
       mismatches += cl.yaw != best_closeness_yaw(scan, cl, p);
     }
   }
+  INFO(boxes << " boxes");
   REQUIRE(boxes > 40);
   CHECK(mismatches == 0);
 }
