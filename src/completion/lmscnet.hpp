@@ -96,10 +96,6 @@ TORCH_MODULE(Lmscnet);
 /// Number of trainable parameters.
 int64_t parameter_count(const torch::nn::Module& m);
 
-/// The network input of a batch of frames: float [B, C_in*nz, ny, nx], the
-/// occupancy channels first and then the free-space channels when
-/// `input_channels` is 2. Throws std::invalid_argument when a frame does not
-/// fit the grid or lacks the free channel.
 /// The class of the largest score of each voxel, as torch's argmax over the
 /// class axis: the first class among equal scores, a NaN above any number.
 /// `scores` is [frames, classes, voxels] contiguous; `out` gets
@@ -108,6 +104,10 @@ int64_t parameter_count(const torch::nn::Module& m);
 /// quarter of the frame's inference).
 void best_class_per_voxel(const float* scores, int64_t frames, int64_t classes, int64_t voxels, uint8_t* out);
 
+/// The network input of a batch of frames: float [B, C_in*nz, ny, nx], the
+/// occupancy channels first and then the free-space channels when
+/// `input_channels` is 2. Throws std::invalid_argument when a frame does not
+/// fit the grid or lacks the free channel.
 torch::Tensor frames_to_input(const std::vector<const ssc::SscFrame*>& frames, const ssc::GridSpec& grid,
                               int input_channels);
 

@@ -19,7 +19,7 @@ std::vector<Vec2> beam_directions(const Lidar2D& lidar) {
 
 }  // namespace
 
-Lidar2D::Lidar2D(const SensorSpec& spec, RandomStream noise) : spec_(spec), noise_(noise), beams_({}) {
+Lidar2D::Lidar2D(const SensorSpec& spec, RandomStream noise) : spec_(spec), noise_(noise) {
   if (!(spec_.range > 0.0 && spec_.resolution_deg > 0.0 && spec_.fov_deg > 0.0 && spec_.fov_deg <= 360.0 &&
         spec_.rate_hz > 0.0 && spec_.range_noise >= 0.0))
     throw InputError("/sensor: range, fov_deg (<= 360), resolution_deg and rate_hz must be positive");

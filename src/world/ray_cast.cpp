@@ -79,15 +79,18 @@ void sectors_of_circle(const Vec2& m, double r, std::vector<int>& out) {
   for (int k = 0; k < count; ++k) out.push_back(((lo + k) % RayFan::kSectors + RayFan::kSectors) % RayFan::kSectors);
 }
 
-}  // namespace
+/// The obstacle fixtures within `range` of `origin`, by sector: entries
+/// first[s] .. first[s + 1] are sector s's, in body order (a counting sort).
+struct SectorTable {
+  std::vector<int> first;
+  std::vector<FanEntry> entries;
+};
 
-std::vector<RayHit> World::cast_fan(const RayFan& fan, const Vec2& origin, double range) const {
-  // Every obstacle fixture within reach, sorted by sector (a counting sort:
-  // first[s] .. first[s + 1] are sector s's entries, in body order).
+SectorTable sort_into_sectors(const std::vector<b2Body*>& bodies, const Vec2& origin, double range) {
   constexpr double kMargin = 0.01;  // m: float rounding of Box2D's shapes, and more
   std::vector<std::pair<int, FanEntry>> listed;
   std::vector<int> sectors;
-  for (b2Body* body : bodies_) {
+  for (b2Body* body : bodies) {
     if (!body) continue;
     for (b2Fixture* f = body->GetFixtureList(); f; f = f->GetNext()) {
       if (f->IsSensor()) continue;  // ClosestHit skips them
@@ -104,13 +107,20 @@ std::vector<RayHit> World::cast_fan(const RayFan& fan, const Vec2& origin, doubl
       }
     }
   }
-  std::vector<int> first(RayFan::kSectors + 1, 0);
-  for (const auto& e : listed) ++first[static_cast<size_t>(e.first) + 1];
-  for (int s = 0; s < RayFan::kSectors; ++s) first[s + 1] += first[s];
-  std::vector<FanEntry> entries(listed.size());
-  std::vector<int> fill(first.begin(), first.end() - 1);
-  for (const auto& e : listed) entries[static_cast<size_t>(fill[static_cast<size_t>(e.first)]++)] = e.second;
+  SectorTable t;
+  t.first.assign(RayFan::kSectors + 1, 0);
+  for (const auto& e : listed) ++t.first[static_cast<size_t>(e.first) + 1];
+  for (int s = 0; s < RayFan::kSectors; ++s) t.first[s + 1] += t.first[s];
+  t.entries.resize(listed.size());
+  std::vector<int> fill(t.first.begin(), t.first.end() - 1);
+  for (const auto& e : listed) t.entries[static_cast<size_t>(fill[static_cast<size_t>(e.first)]++)] = e.second;
+  return t;
+}
 
+}  // namespace
+
+std::vector<RayHit> World::cast_fan(const RayFan& fan, const Vec2& origin, double range) const {
+  const SectorTable table = sort_into_sectors(bodies_, origin, range);
   // Each ray as World::ray_cast casts it, with the fixtures of its sector in
   // place of the ones Box2D's tree would propose: the same shape tests, the
   // same clipping of the ray, the same closest-then-lowest-index rule.
@@ -126,8 +136,8 @@ std::vector<RayHit> World::cast_fan(const RayFan& fan, const Vec2& origin, doubl
     in.p2 = b2Vec2(static_cast<float>(to.x()), static_cast<float>(to.y()));
     in.maxFraction = 1.0f;
     const int s = fan.sector(i);
-    for (int k = first[static_cast<size_t>(s)]; k < first[static_cast<size_t>(s) + 1]; ++k) {
-      const FanEntry& e = entries[static_cast<size_t>(k)];
+    for (int k = table.first[static_cast<size_t>(s)]; k < table.first[static_cast<size_t>(s) + 1]; ++k) {
+      const FanEntry& e = table.entries[static_cast<size_t>(k)];
       b2RayCastOutput out;
       if (!e.fixture->RayCast(&out, in, e.child)) continue;
       const b2Vec2 point = (1.0f - out.fraction) * in.p1 + out.fraction * in.p2;

@@ -17,6 +17,7 @@ class RayFan {
   /// bounding circle reaches, plus one on each side).
   static constexpr int kSectors = 256;
 
+  RayFan() = default;
   /// `directions` are unit vectors; their sectors are computed here, once.
   explicit RayFan(std::vector<Vec2> directions);
 
