@@ -1,5 +1,6 @@
-// A 2-D scanning LiDAR on the robot: one Box2D ray cast per beam from the
-// robot's centre, with real occlusion (a beam stops at the first obstacle;
+// A 2-D scanning LiDAR on the robot: each beam cast from the robot's centre
+// as World::ray_cast casts it (all beams of a scan as one fan,
+// world/ray_fan.hpp), with real occlusion (a beam stops at the first obstacle;
 // SensorSpec::occlusion off also lists what lies behind, Scan::hidden),
 // Gaussian range noise and the hit obstacle's ground-truth id and class on
 // each beam (as in the paper's simulation).
