@@ -73,10 +73,10 @@ void sectors_of_circle(const Vec2& m, double r, std::vector<int>& out) {
     for (int s = 0; s < RayFan::kSectors; ++s) out.push_back(s);
     return;
   }
+  const auto wrap = [](int s) { return (s % RayFan::kSectors + RayFan::kSectors) % RayFan::kSectors; };
   const double theta = std::atan2(m.y(), m.x()), alpha = std::asin(r / d);
   const int lo = RayFan::sector_of(theta - alpha) - 1, hi = RayFan::sector_of(theta + alpha) + 1;
-  const int count = ((hi - lo) % RayFan::kSectors + RayFan::kSectors) % RayFan::kSectors + 1;
-  for (int k = 0; k < count; ++k) out.push_back(((lo + k) % RayFan::kSectors + RayFan::kSectors) % RayFan::kSectors);
+  for (int k = 0, count = wrap(hi - lo) + 1; k < count; ++k) out.push_back(wrap(lo + k));
 }
 
 /// The obstacle fixtures within `range` of `origin`, by sector: entries

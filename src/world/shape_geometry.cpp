@@ -142,7 +142,8 @@ Vec2 closest_outline_point(const Shape& shape, const Vec2& offset, const Vec2& p
       return offset + shape.center + (n > 0.0 ? Vec2(d * (shape.radius / n)) : Vec2(shape.radius, 0.0));
     }
     case Shape::Kind::Box: {
-      const Vec2 l = to_box_frame(q - shape.center, shape.yaw);
+      const double co = std::cos(shape.yaw), si = std::sin(shape.yaw);
+      const Vec2 l = to_box_frame(q - shape.center, co, si);
       const Vec2 h = shape.half_extent;
       Vec2 c(std::clamp(l.x(), -h.x(), h.x()), std::clamp(l.y(), -h.y(), h.y()));
       if (c == l) {
@@ -152,7 +153,6 @@ Vec2 closest_outline_point(const Shape& shape, const Vec2& offset, const Vec2& p
         else
           c.y() = l.y() >= 0.0 ? h.y() : -h.y();
       }
-      const double co = std::cos(shape.yaw), si = std::sin(shape.yaw);
       return offset + shape.center + Vec2(co * c.x() - si * c.y(), si * c.x() + co * c.y());
     }
     case Shape::Kind::Polygon: {

@@ -10,7 +10,6 @@
 namespace ranav {
 namespace {
 
-
 class OpenCvFigureWriter : public FigureWriter {
  public:
   FailureRenders render_failures(const std::string& results_dir, const std::string& out_dir) const override {

@@ -51,7 +51,6 @@ FigurePath styled(const std::string& planner, const std::vector<Cell>& cells) {
   return p;
 }
 
-
 }  // namespace
 
 void write_pathbench_figures(const PathBenchRun& run, int rep, const std::string& dir) {
