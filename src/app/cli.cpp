@@ -32,6 +32,15 @@ int run_commands(int argc, char** argv, const std::vector<CommandRegistrar>& reg
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
+  } catch (...) {
+    return report_current_exception();
+  }
+  return exit_code;
+}
+
+int report_current_exception() {
+  try {
+    throw;
   } catch (const InputError& e) {
     std::cerr << "ranav: " << e.what() << "\n";
     return 2;
@@ -41,8 +50,10 @@ int run_commands(int argc, char** argv, const std::vector<CommandRegistrar>& reg
   } catch (const std::exception& e) {
     std::cerr << "ranav: internal error: " << e.what() << "\n";
     return 3;
+  } catch (...) {
+    std::cerr << "ranav: internal error: an exception that is no std::exception\n";
+    return 3;
   }
-  return exit_code;
 }
 
 int run_cli(int argc, char** argv) {

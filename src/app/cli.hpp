@@ -19,6 +19,10 @@ int run_cli(int argc, char** argv);
 /// module runs its own commands.
 int run_commands(int argc, char** argv, const std::vector<CommandRegistrar>& registrars);
 
+/// Inside a catch block: prints the exception being handled as run_commands
+/// does ("ranav: ...") and returns its exit code (2 bad input, 3 otherwise).
+int report_current_exception();
+
 /// Each subcommand file defines one of these.
 void register_validate(CLI::App& app, int& exit_code);
 void register_run(CLI::App& app, int& exit_code);

@@ -9,7 +9,9 @@
 //   figures/          charts and the ranav-vs-ego figures of both scenes
 //   REPORT.md         the paper's numbers beside ours, with paragraphs
 // The files depend on the seed, the trial and map counts and the build only;
-// --jobs changes the timings and nothing else.
+// --jobs changes the timings and nothing else. The learned-perception trials
+// run first, in a child process (forked_stage.hpp), so that libtorch is
+// loaded only while they run.
 #include <sys/resource.h>
 
 #include <chrono>
@@ -21,11 +23,12 @@
 #include "app/batch.hpp"
 #include "app/cli.hpp"
 #include "app/figures_module.hpp"
+#include "app/forked_stage.hpp"
 #include "app/paper_report.hpp"
 #include "app/pathbench_output.hpp"
 #include "app/trial_args.hpp"
 #include "common/file_io.hpp"
-#include "perception/scene_completer.hpp"
+#include "metrics/results_io.hpp"
 #include "scenario/scenario_io.hpp"
 
 namespace ranav {
@@ -157,6 +160,16 @@ ReportBatch run_report_batch(const std::vector<std::string>& scenarios, const st
   return b;
 }
 
+/// The batch a finished stage wrote to `dir`: its records in canonical order
+/// and the rows summarize() makes of them, as run_batch returns them.
+ReportBatch read_report_batch(const std::string& dir) {
+  ReportBatch b;
+  b.dir = dir;
+  b.records = read_trials_jsonl(dir + "/trials.jsonl", /*tolerate_truncated_tail=*/false);
+  b.rows = summarize(b.records);
+  return b;
+}
+
 double peak_rss_mb() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
@@ -170,6 +183,33 @@ double process_cpu_s() {
   return s(u.ru_utime) + s(u.ru_stime);
 }
 
+/// The learned-perception trials (LMSCNet's semantics), in a child process:
+/// the only stage that needs libtorch, run first so that this process forks
+/// while it has no other thread and a bad model stops the command before the
+/// long runs. The parent reads the folder the child wrote.
+int run_learned_stage(const std::vector<std::string>& scenes, const ReproduceArgs& args,
+                      const nlohmann::json& describe, ReproduceReport& rep) {
+  std::cerr << "reproduce: closed loop with learned perception (" << args.ssc_model << ")\n";
+  std::vector<std::string> learned_sets;
+  for (const auto& planner : kSemanticPlanners) {
+    learned_sets.push_back("planner." + planner + ".perception_mode=lmscnet");
+    learned_sets.push_back("planner." + planner + ".lmscnet_model=" + args.ssc_model);
+  }
+  const std::string sub = "learned_perception";
+  rep.learned_process_rss_beside_mb = resident_mb_now();
+  const ForkedStage child =
+      run_forked_stage([&] { run_report_batch(scenes, kSemanticPlanners, learned_sets, args, sub, describe); });
+  rep.learned_process_peak_mb = child.peak_rss_mb;
+  rep.learned_process_cpu_s = child.cpu_s;
+  if (!child.killed_by.empty())
+    std::cerr << "ranav: reproduce: the learned-perception process was killed by " << child.killed_by << "\n";
+  if (child.exit_code != 0) return child.exit_code;
+  rep.learned = read_report_batch(args.out + "/" + sub);
+  rep.learned.dir = sub;
+  rep.learned_model = args.ssc_model;
+  return 0;
+}
+
 int reproduce(const ReproduceArgs& args) {
   Stopwatch total, stage;
   ReproduceReport rep;
@@ -181,10 +221,13 @@ int reproduce(const ReproduceArgs& args) {
   rep.trials = args.trials;
   rep.maps = args.maps;
   rep.jobs = args.jobs;
-  // A missing or broken model is bad input: say so before the long runs.
-  load_scene_completer(args.ssc_model);
   ensure_directory(args.out);
   ensure_directory(args.out + "/figures");
+  const std::vector<std::string> scenes{args.scenarios_dir + "/scene1_urban.json",
+                                        args.scenarios_dir + "/scene2_outdoor.json"};
+  const nlohmann::json describe{{"command", "reproduce"}};
+  if (const int code = run_learned_stage(scenes, args, describe, rep); code != 0) return code;
+  rep.stages.push_back({"learned perception", stage.lap()});
 
   std::cerr << "reproduce: path search on " << args.maps << " maps\n";
   rep.pathsearch_dir = "pathsearch";
@@ -193,23 +236,10 @@ int reproduce(const ReproduceArgs& args) {
   rep.pathsearch = &path;
   rep.stages.push_back({"path search", stage.lap()});
 
-  const std::vector<std::string> scenes{args.scenarios_dir + "/scene1_urban.json",
-                                        args.scenarios_dir + "/scene2_outdoor.json"};
   std::cerr << "reproduce: closed loop, " << args.trials << " trials x 2 scenes x " << kClosedLoopPlanners.size()
             << " planners\n";
-  const nlohmann::json describe{{"command", "reproduce"}};
   rep.closed_loop = run_report_batch(scenes, kClosedLoopPlanners, {}, args, "closed_loop", describe);
   rep.stages.push_back({"closed loop", stage.lap()});
-
-  std::cerr << "reproduce: closed loop with learned perception (" << args.ssc_model << ")\n";
-  std::vector<std::string> learned_sets;
-  for (const auto& planner : kSemanticPlanners) {
-    learned_sets.push_back("planner." + planner + ".perception_mode=lmscnet");
-    learned_sets.push_back("planner." + planner + ".lmscnet_model=" + args.ssc_model);
-  }
-  rep.learned = run_report_batch(scenes, kSemanticPlanners, learned_sets, args, "learned_perception", describe);
-  rep.learned_model = args.ssc_model;
-  rep.stages.push_back({"learned perception", stage.lap()});
 
   for (double p : kConfusions) {
     char sub[32];
@@ -253,7 +283,7 @@ int reproduce(const ReproduceArgs& args) {
   rep.stages.push_back({"figures", stage.lap()});
 
   rep.total_wall_s = total.lap();
-  rep.process_cpu_s = process_cpu_s();
+  rep.process_cpu_s = process_cpu_s() + rep.learned_process_cpu_s;
   rep.peak_rss_mb = peak_rss_mb();
   write_file_atomic(args.out + "/REPORT.md", reproduce_report_markdown(rep));
 
@@ -261,7 +291,8 @@ int reproduce(const ReproduceArgs& args) {
   std::printf("reproduce: %.1f s wall (", rep.total_wall_s);
   for (size_t i = 0; i < rep.stages.size(); ++i)
     std::printf("%s%s %.1f s", i ? ", " : "", rep.stages[i].name.c_str(), rep.stages[i].wall_s);
-  std::printf("), %.1f s CPU, peak memory %.0f MB\nwrote %s/REPORT.md\n", rep.process_cpu_s, rep.peak_rss_mb,
+  std::printf("), %.1f s CPU, peak memory %.0f MB (both processes)\nwrote %s/REPORT.md\n", rep.process_cpu_s,
+              command_peak_rss_mb(rep),
               args.out.c_str());
   return 0;
 }

@@ -16,6 +16,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "common/signal_name.hpp"
 #include "sim/trial.hpp"
 
 namespace ranav {
@@ -73,11 +74,6 @@ bool write_all(int fd, const std::string& s) {
     status = kExitException;
   }
   _exit(status);
-}
-
-std::string signal_name(int sig) {
-  const char* abbrev = ::sigabbrev_np(sig);
-  return abbrev ? std::string("SIG") + abbrev : std::to_string(sig);
 }
 
 /// Why a child ended without a record, from its wait status.

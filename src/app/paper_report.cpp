@@ -423,10 +423,17 @@ void timings_section(std::ostringstream& md, const ReproduceReport& rep) {
   for (size_t i = 0; i < rep.stages.size(); ++i)
     md << (i ? ", " : "") << rep.stages[i].name << " " << fmt("%.1f", rep.stages[i].wall_s) << " s";
   md << "; total " << fmt("%.1f", rep.total_wall_s) << " s wall, " << fmt("%.1f", rep.process_cpu_s)
-     << " s CPU, peak resident memory " << fmt("%.0f", rep.peak_rss_mb) << " MB.\n";
+     << " s CPU, peak resident memory " << fmt("%.0f", command_peak_rss_mb(rep))
+     << " MB (both processes: the learned-perception trials' " << fmt("%.0f", rep.learned_process_peak_mb)
+     << " MB beside this process's " << fmt("%.0f", rep.learned_process_rss_beside_mb) << " MB; this process's own peak "
+     << fmt("%.0f", rep.peak_rss_mb) << " MB).\n";
 }
 
 }  // namespace
+
+double command_peak_rss_mb(const ReproduceReport& report) {
+  return std::max(report.peak_rss_mb, report.learned_process_peak_mb + report.learned_process_rss_beside_mb);
+}
 
 PairedChange paired_change(const std::vector<TrialRecord>& base, const std::vector<TrialRecord>& variant,
                            const std::string& scenario, const std::string& planner) {

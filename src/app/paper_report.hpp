@@ -68,9 +68,19 @@ struct ReproduceReport {
   int jobs = 1;
   std::vector<ReportStage> stages;
   double total_wall_s = 0.0;
-  double process_cpu_s = 0.0;
-  double peak_rss_mb = 0.0;
+  double process_cpu_s = 0.0;  // this process and the learned-perception process
+  double peak_rss_mb = 0.0;    // this process alone
+  // The learned-perception trials ran in a child process (cmd_reproduce.cpp):
+  // its peak, what this process held while it ran, its CPU time.
+  double learned_process_peak_mb = 0.0;
+  double learned_process_rss_beside_mb = 0.0;
+  double learned_process_cpu_s = 0.0;
 };
+
+/// The command's peak resident memory with both processes counted: this
+/// process's own peak, or the learned-perception process's peak plus what
+/// this one held meanwhile (pages the two share counted twice), whichever is larger.
+double command_peak_rss_mb(const ReproduceReport& report);
 
 /// The heading that starts the timing section; everything before it is reproducible.
 inline constexpr const char* kReportTimingsHeading = "## Timings (differ from run to run)";

@@ -12,6 +12,8 @@
 #include <mutex>
 #include <thread>
 
+#include "common/signal_name.hpp"
+
 extern char** environ;
 
 namespace ranav {
@@ -161,8 +163,7 @@ std::string ChildProcess::reap_description() {
   reaped_ = true;
   if (WIFEXITED(status)) return "exited with status " + std::to_string(WEXITSTATUS(status));
   if (WIFSIGNALED(status)) {
-    const char* name = ::sigabbrev_np(WTERMSIG(status));
-    return std::string("was killed by signal ") + (name ? std::string("SIG") + name : std::to_string(WTERMSIG(status)));
+    return "was killed by signal " + signal_name(WTERMSIG(status));
   }
   return "ended";
 }

@@ -1,0 +1,12 @@
+#include "common/signal_name.hpp"
+
+#include <cstring>
+
+namespace ranav {
+
+std::string signal_name(int sig) {
+  const char* abbrev = ::sigabbrev_np(sig);
+  return abbrev ? std::string("SIG") + abbrev : std::to_string(sig);
+}
+
+}  // namespace ranav
