@@ -210,6 +210,68 @@ int run_learned_stage(const std::vector<std::string>& scenes, const ReproduceArg
   return 0;
 }
 
+/// The semantic planners again with each confusion probability's label noise.
+std::vector<ReportNoiseLevel> run_label_noise_stage(const std::vector<std::string>& scenes, const ReproduceArgs& args,
+                                                    const nlohmann::json& describe) {
+  std::vector<ReportNoiseLevel> out;
+  for (double p : kConfusions) {
+    char sub[32];
+    std::snprintf(sub, sizeof sub, "label_noise_%02d", static_cast<int>(p * 100.0 + 0.5));
+    std::cerr << "reproduce: closed loop with " << 100.0 * p << " % label confusion\n";
+    ReportNoiseLevel level;
+    level.confusion = p;
+    level.batch = run_report_batch(scenes, kSemanticPlanners, label_noise_sets(p), args, sub, describe);
+    out.push_back(std::move(level));
+  }
+  return out;
+}
+
+std::vector<ReportAblation> run_ablation_stage(const std::vector<std::string>& scenes, const ReproduceArgs& args,
+                                               const nlohmann::json& describe) {
+  std::vector<ReportAblation> out;
+  for (const AblationSpec& a : ablation_specs()) {
+    std::cerr << "reproduce: ablation, " << a.what << "\n";
+    ReportAblation row{a.what, a.planners, a.sets, {}};
+    row.batch = run_report_batch(scenes, a.planners, a.sets, args, std::string("ablation/") + a.folder, describe);
+    out.push_back(std::move(row));
+  }
+  return out;
+}
+
+/// The charts and the paper's trajectory figures (ranav and ego on the same
+/// trial of each scene), with the path search's two, as the report lists them.
+std::vector<ReportFigure> write_figures(const ReportBatch& closed_loop, const std::string& out) {
+  std::vector<ReportFigure> listed;
+  const FigureWriter& figures = figure_writer();
+  figures.success_rates(closed_loop.rows, out + "/figures/success_rates.png");
+  listed.push_back({"figures/success_rates.png",
+                    "Success rate per scene and planner with Wilson 95 % whiskers (closed_loop/)"});
+  for (const PaperFigures& f : figures.paper_figures(out + "/closed_loop", out + "/figures")) {
+    std::string outcomes;
+    for (const auto& p : f.planners)
+      outcomes += (outcomes.empty() ? "" : ", ") + p.planner + " " + to_string(p.outcome);
+    const std::string what = f.scenario + ", trial " + std::to_string(f.choice.trial) + " (" + f.choice.rule +
+                             "): " + outcomes;
+    listed.push_back({"figures/" + f.top_png, "Top-down, " + what});
+    listed.push_back({"figures/" + f.overview_png, "3-D overview, " + what});
+  }
+  listed.push_back({"pathsearch/paths_static.png",
+                    "Path search on the representative map: static environment, planned paths"});
+  listed.push_back({"pathsearch/paths_dynamic.png",
+                    "Path search on the representative map: dynamic environment, executed paths"});
+  return listed;
+}
+
+/// The closed-loop table and the timings on the terminal.
+void print_summary(const ReproduceReport& rep, const std::string& out) {
+  std::cout << summary_text_table(rep.closed_loop.rows);
+  std::printf("reproduce: %.1f s wall (", rep.total_wall_s);
+  for (size_t i = 0; i < rep.stages.size(); ++i)
+    std::printf("%s%s %.1f s", i ? ", " : "", rep.stages[i].name.c_str(), rep.stages[i].wall_s);
+  std::printf("), %.1f s CPU, peak memory %.0f MB (both processes)\nwrote %s/REPORT.md\n", rep.process_cpu_s,
+              command_peak_rss_mb(rep), out.c_str());
+}
+
 int reproduce(const ReproduceArgs& args) {
   Stopwatch total, stage;
   ReproduceReport rep;
@@ -241,59 +303,22 @@ int reproduce(const ReproduceArgs& args) {
   rep.closed_loop = run_report_batch(scenes, kClosedLoopPlanners, {}, args, "closed_loop", describe);
   rep.stages.push_back({"closed loop", stage.lap()});
 
-  for (double p : kConfusions) {
-    char sub[32];
-    std::snprintf(sub, sizeof sub, "label_noise_%02d", static_cast<int>(p * 100.0 + 0.5));
-    std::cerr << "reproduce: closed loop with " << 100.0 * p << " % label confusion\n";
-    ReportNoiseLevel level;
-    level.confusion = p;
-    level.batch = run_report_batch(scenes, kSemanticPlanners, label_noise_sets(p), args, sub, describe);
-    rep.noise.push_back(std::move(level));
-  }
+  rep.noise = run_label_noise_stage(scenes, args, describe);
   rep.stages.push_back({"label noise", stage.lap()});
 
   rep.reaction = load_scenario_file(scenes.front()).robot.reaction;
-  for (const AblationSpec& a : ablation_specs()) {
-    std::cerr << "reproduce: ablation, " << a.what << "\n";
-    ReportAblation row{a.what, a.planners, a.sets, {}};
-    row.batch = run_report_batch(scenes, a.planners, a.sets, args, std::string("ablation/") + a.folder, describe);
-    rep.ablation.push_back(std::move(row));
-  }
+  rep.ablation = run_ablation_stage(scenes, args, describe);
   rep.stages.push_back({"ablation", stage.lap()});
 
   std::cerr << "reproduce: figures\n";
-  const FigureWriter& figures = figure_writer();
-  figures.success_rates(rep.closed_loop.rows, args.out + "/figures/success_rates.png");
-  rep.figures.push_back({"figures/success_rates.png",
-                         "Success rate per scene and planner with Wilson 95 % whiskers (closed_loop/)"});
-  // The paper's trajectory figures: ranav and ego on the same trial of each scene.
-  for (const PaperFigures& f : figures.paper_figures(args.out + "/closed_loop", args.out + "/figures")) {
-    std::string outcomes;
-    for (const auto& p : f.planners)
-      outcomes += (outcomes.empty() ? "" : ", ") + p.planner + " " + to_string(p.outcome);
-    const std::string what = f.scenario + ", trial " + std::to_string(f.choice.trial) + " (" + f.choice.rule +
-                             "): " + outcomes;
-    rep.figures.push_back({"figures/" + f.top_png, "Top-down, " + what});
-    rep.figures.push_back({"figures/" + f.overview_png, "3-D overview, " + what});
-  }
-  rep.figures.push_back({"pathsearch/paths_static.png",
-                         "Path search on the representative map: static environment, planned paths"});
-  rep.figures.push_back({"pathsearch/paths_dynamic.png",
-                         "Path search on the representative map: dynamic environment, executed paths"});
+  rep.figures = write_figures(rep.closed_loop, args.out);
   rep.stages.push_back({"figures", stage.lap()});
 
   rep.total_wall_s = total.lap();
   rep.process_cpu_s = process_cpu_s() + rep.learned_process_cpu_s;
   rep.peak_rss_mb = peak_rss_mb();
   write_file_atomic(args.out + "/REPORT.md", reproduce_report_markdown(rep));
-
-  std::cout << summary_text_table(rep.closed_loop.rows);
-  std::printf("reproduce: %.1f s wall (", rep.total_wall_s);
-  for (size_t i = 0; i < rep.stages.size(); ++i)
-    std::printf("%s%s %.1f s", i ? ", " : "", rep.stages[i].name.c_str(), rep.stages[i].wall_s);
-  std::printf("), %.1f s CPU, peak memory %.0f MB (both processes)\nwrote %s/REPORT.md\n", rep.process_cpu_s,
-              command_peak_rss_mb(rep),
-              args.out.c_str());
+  print_summary(rep, args.out);
   return 0;
 }
 
