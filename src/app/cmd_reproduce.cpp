@@ -160,12 +160,12 @@ ReportBatch run_report_batch(const std::vector<std::string>& scenarios, const st
   return b;
 }
 
-/// The batch a finished stage wrote to `dir`: its records in canonical order
-/// and the rows summarize() makes of them, as run_batch returns them.
-ReportBatch read_report_batch(const std::string& dir) {
+/// The batch a finished stage wrote to out/sub: its records in canonical
+/// order and the rows summarize() makes of them, as run_batch returns them.
+ReportBatch read_report_batch(const std::string& out, const std::string& sub) {
   ReportBatch b;
-  b.dir = dir;
-  b.records = read_trials_jsonl(dir + "/trials.jsonl", /*tolerate_truncated_tail=*/false);
+  b.dir = sub;
+  b.records = read_trials_jsonl(out + "/" + sub + "/trials.jsonl", /*tolerate_truncated_tail=*/false);
   b.rows = summarize(b.records);
   return b;
 }
@@ -204,8 +204,7 @@ int run_learned_stage(const std::vector<std::string>& scenes, const ReproduceArg
   if (!child.killed_by.empty())
     std::cerr << "ranav: reproduce: the learned-perception process was killed by " << child.killed_by << "\n";
   if (child.exit_code != 0) return child.exit_code;
-  rep.learned = read_report_batch(args.out + "/" + sub);
-  rep.learned.dir = sub;
+  rep.learned = read_report_batch(args.out, sub);
   rep.learned_model = args.ssc_model;
   return 0;
 }
