@@ -55,7 +55,8 @@ double seconds(const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 *
 }  // namespace
 
 ForkedStage run_forked_stage(const std::function<void()>& stage) {
-  if (const int n = thread_count(); n != 1)
+  // Without /proc (count 0) the caller's word is taken for it.
+  if (const int n = thread_count(); n > 1)
     throw std::logic_error("run_forked_stage: this process has " + std::to_string(n) +
                            " threads; fork() would copy only one of them");
   // What is buffered would be written twice, by the parent and by the child.
