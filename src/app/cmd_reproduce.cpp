@@ -12,7 +12,6 @@
 // --jobs changes the timings and nothing else. The learned-perception trials
 // run first, in a child process (forked_stage.hpp), so that libtorch is
 // loaded only while they run.
-#include <sys/resource.h>
 
 #include <chrono>
 #include <cstdio>
@@ -170,19 +169,6 @@ ReportBatch read_report_batch(const std::string& out, const std::string& sub) {
   return b;
 }
 
-double peak_rss_mb() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return static_cast<double>(u.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
-}
-
-double process_cpu_s() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  auto s = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
-  return s(u.ru_utime) + s(u.ru_stime);
-}
-
 /// The learned-perception trials (LMSCNet's semantics), in a child process:
 /// the only stage that needs libtorch, run first so that this process forks
 /// while it has no other thread and a bad model stops the command before the
@@ -314,8 +300,9 @@ int reproduce(const ReproduceArgs& args) {
   rep.stages.push_back({"figures", stage.lap()});
 
   rep.total_wall_s = total.lap();
-  rep.process_cpu_s = process_cpu_s() + rep.learned_process_cpu_s;
-  rep.peak_rss_mb = peak_rss_mb();
+  const ProcessUse self = this_process_use();
+  rep.process_cpu_s = self.cpu_s + rep.learned_process_cpu_s;
+  rep.peak_rss_mb = self.peak_rss_mb;
   write_file_atomic(args.out + "/REPORT.md", reproduce_report_markdown(rep));
   print_summary(rep, args.out);
   return 0;

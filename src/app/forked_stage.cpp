@@ -50,7 +50,10 @@ int thread_count() {
   _exit(code);
 }
 
-double seconds(const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); }
+ProcessUse use_of(const rusage& u) {
+  auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+  return {seconds(u.ru_utime) + seconds(u.ru_stime), static_cast<double>(u.ru_maxrss) / 1024.0};  // KiB on Linux
+}
 
 }  // namespace
 
@@ -72,17 +75,22 @@ ForkedStage run_forked_stage(const std::function<void()>& stage) {
     if (errno != EINTR) throw SystemError(std::string("wait4: ") + std::strerror(errno));
   }
   ForkedStage out;
-  out.peak_rss_mb = static_cast<double>(usage.ru_maxrss) / 1024.0;  // KiB on Linux
-  out.cpu_s = seconds(usage.ru_utime) + seconds(usage.ru_stime);
+  const ProcessUse child = use_of(usage);
+  out.peak_rss_mb = child.peak_rss_mb;
+  out.cpu_s = child.cpu_s;
   if (WIFEXITED(status)) {
     out.exit_code = WEXITSTATUS(status);
   } else {
-    const int sig = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
-    const char* what = ::strsignal(sig);
-    out.killed_by = signal_name(sig) + " (" + (what ? what : "unknown") + ")";
+    out.killed_by = signal_description(WIFSIGNALED(status) ? WTERMSIG(status) : 0);
     out.exit_code = 3;
   }
   return out;
+}
+
+ProcessUse this_process_use() {
+  rusage u{};
+  ::getrusage(RUSAGE_SELF, &u);
+  return use_of(u);
 }
 
 double resident_mb_now() {

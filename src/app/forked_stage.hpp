@@ -33,4 +33,14 @@ ForkedStage run_forked_stage(const std::function<void()>& stage);
 /// This process's resident memory now, MB (/proc/self/statm).
 double resident_mb_now();
 
+/// What a process has used: CPU time (user + system, all its threads) and
+/// its peak resident memory.
+struct ProcessUse {
+  double cpu_s = 0.0;
+  double peak_rss_mb = 0.0;
+};
+
+/// This process's use so far (getrusage, RUSAGE_SELF).
+ProcessUse this_process_use();
+
 }  // namespace ranav

@@ -82,8 +82,7 @@ std::string crash_reason(int status, const IsolationLimits& limits) {
     const int sig = WTERMSIG(status);
     if (sig == SIGXCPU)
       return "CPU cap of " + std::to_string(limits.cpu_s) + " s (--child-cpu-s) reached (SIGXCPU)";
-    const char* what = ::strsignal(sig);
-    return "signal " + signal_name(sig) + " (" + (what ? what : "unknown") + ")";
+    return "signal " + signal_description(sig);
   }
   if (WIFEXITED(status)) {
     switch (WEXITSTATUS(status)) {
