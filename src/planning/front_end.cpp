@@ -221,8 +221,8 @@ std::optional<UniformBspline> EgoFrontEnd::replan_straight(const FrontEndRequest
   std::vector<Vec2> path;
   const double t_end = req.previous->end_time();
   for (double t = req.t0; t < t_end; t += params_.replan_sample_dt)
-    path.push_back(req.previous->sample(t).p);
-  path.push_back(req.previous->sample(t_end).p);
+    path.push_back(req.previous->sample_position(t));
+  path.push_back(req.previous->sample_position(t_end));
   path.push_back(req.target);
   const int k = std::max(params_.min_segments,
                          static_cast<int>(std::ceil(polyline_length(path) / params_.ctrl_pt_dist)));
@@ -236,7 +236,7 @@ std::optional<UniformBspline> EgoFrontEnd::replan_quintic(const FrontEndRequest&
   std::vector<Vec2> path;
   const double t_end = req.previous->end_time();
   double t = req.t0;
-  for (; t < t_end + 1e-3; t += ts) path.push_back(req.previous->sample(t).p);
+  for (; t < t_end + 1e-3; t += ts) path.push_back(req.previous->sample_position(t));
   const TrajectoryPoint last = req.previous->sample(t - ts);
   const double poly_time = (last.p - req.target).norm() / req.v_max * 2.0;
   if (poly_time > ts) {

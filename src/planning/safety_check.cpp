@@ -35,7 +35,7 @@ SafetyVerdict check_trajectory(const Trajectory& traj, double now, double v_boun
   const int n = static_cast<int>(std::ceil((t1 - t0) / dt));
   for (int i = 0; i <= n; ++i) {
     const double t = std::min(t0 + i * dt, t1);
-    const Vec2 p = traj.sample(t).p;
+    const Vec2 p = traj.sample_position(t);
     const bool outside = !grid.in_bounds(grid.world_to_cell(p));
     if (outside ? params.outside_map_blocked : is_blocked(grid, p)) {
       out.collision = true;

@@ -22,6 +22,9 @@ class Trajectory {
   virtual double start_time() const = 0;
   virtual double end_time() const = 0;
   virtual TrajectoryPoint sample(double t) const = 0;
+  /// sample(t).p without the derivatives, for callers that need none (the
+  /// safety check samples the trajectory some 200 times per check).
+  virtual Vec2 sample_position(double t) const { return sample(t).p; }
 };
 
 using TrajectoryPtr = std::shared_ptr<const Trajectory>;

@@ -127,6 +127,10 @@ TrajectoryPoint UniformBspline::sample(double t) const {
   return out;
 }
 
+Vec2 UniformBspline::sample_position(double t) const {
+  return position(t > end_time() ? end_time() : std::max(t, t0_));  // as sample() clamps
+}
+
 ControlPoints UniformBspline::acceleration_control_points() const {
   return derivative_control_points(velocity_control_points(), ts_);
 }

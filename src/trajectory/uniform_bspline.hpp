@@ -52,6 +52,7 @@ class UniformBspline : public Trajectory {
   /// Trajectory interface: clamps as documented in trajectory.hpp (start state
   /// before the start, end position at rest after the end).
   TrajectoryPoint sample(double t) const override;
+  Vec2 sample_position(double t) const override;
 
   /// Velocity, acceleration and jerk control points (eq. 12).
   ControlPoints velocity_control_points() const { return derivative_control_points(q_, ts_); }

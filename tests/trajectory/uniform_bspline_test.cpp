@@ -1,4 +1,6 @@
 #include <catch2/catch.hpp>
+#include <cmath>
+#include <vector>
 
 #include "common/rng.hpp"
 #include "trajectory/bspline_fit.hpp"
@@ -143,6 +145,24 @@ TEST_CASE("Trajectory interface clamps outside the interval", "[bspline]") {
   CHECK((mid.v - sp.velocity(3.33)).norm() < 1e-12);
   CHECK_THROWS_AS(UniformBspline(ControlPoints::Zero(2, 3), 0.1), std::invalid_argument);
   CHECK_THROWS_AS(UniformBspline(ControlPoints::Zero(2, 5), 0.0), std::invalid_argument);
+}
+
+TEST_CASE("sample_position is sample's position bit for bit, inside and outside the interval", "[bspline]") {
+  RandomStream rng(12);
+  for (int n = 0; n < 200; ++n) {
+    const UniformBspline sp(random_points(rng, 4 + n % 9, 3.0), rng.uniform(0.05, 0.5), rng.uniform(0.0, 20.0));
+    const Trajectory& traj = sp;
+    const double t0 = sp.start_time(), t1 = sp.end_time();
+    std::vector<double> times = {t0 - 1.0, t0, std::nextafter(t0, 0.0), t1, std::nextafter(t1, 0.0),
+                                 std::nextafter(t1, 1e9), t1 + 5.0};
+    for (int i = 0; i < 20; ++i) times.push_back(rng.uniform(t0, t1));
+    for (double t : times) {
+      INFO("spline " << n << ", t = " << t);
+      const Vec2 p = traj.sample_position(t), q = traj.sample(t).p;
+      CHECK(p.x() == q.x());
+      CHECK(p.y() == q.y());
+    }
+  }
 }
 
 TEST_CASE("least-squares fit reproduces the spline it was sampled from", "[bspline][fit]") {
