@@ -36,8 +36,8 @@ SafetyVerdict check_trajectory(const Trajectory& traj, double now, double v_boun
   for (int i = 0; i <= n; ++i) {
     const double t = std::min(t0 + i * dt, t1);
     const Vec2 p = traj.sample_position(t);
-    const bool outside = !grid.in_bounds(grid.world_to_cell(p));
-    if (outside ? params.outside_map_blocked : is_blocked(grid, p)) {
+    const Cell c = grid.world_to_cell(p);
+    if (grid.in_bounds(c) ? grid[c] != 0 : params.outside_map_blocked) {
       out.collision = true;
       out.time = t;
       out.point = p;
