@@ -3,6 +3,7 @@
 // column (east), y the row (north). Used by occupancy maps, risk maps and the
 // grid searches.
 #pragma once
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -58,6 +59,35 @@ class Grid2D {
   }
 
   void fill(const T& v) { std::fill(data_.begin(), data_.end(), v); }
+
+  /// Moves the grid to `origin`, (dx, dy) cells from where it was: cell (x, y)
+  /// takes the value of the old cell (x + dx, y + dy), and `v` where there is
+  /// none. In place, rows in the order that reads each before it is overwritten
+  /// (a rolling map shifts every few scans; no new grid to allocate and clear).
+  void shift(int dx, int dy, const Vec2& origin, const T& v) {
+    origin_ = origin;
+    if (dx == 0 && dy == 0) return;
+    const int x0 = std::max(0, -dx), x1 = std::min(width_, width_ - dx);
+    const int y0 = std::max(0, -dy), y1 = std::min(height_, height_ - dy);
+    if (x0 >= x1 || y0 >= y1) return fill(v);
+    T* d = data_.data();
+    const auto move_row = [&](int y) {
+      T* row = d + index(0, y);
+      const T* src = d + index(x0 + dx, y + dy);
+      if (row + x0 < src)
+        std::copy(src, src + (x1 - x0), row + x0);
+      else
+        std::copy_backward(src, src + (x1 - x0), row + x1);
+      std::fill(row, row + x0, v);
+      std::fill(row + x1, row + width_, v);
+    };
+    if (dy >= 0)
+      for (int y = y0; y < y1; ++y) move_row(y);
+    else
+      for (int y = y1 - 1; y >= y0; --y) move_row(y);
+    std::fill(d, d + index(0, y0), v);
+    std::fill(d + index(0, y1), d + data_.size(), v);
+  }
   std::vector<T>& data() { return data_; }
   const std::vector<T>& data() const { return data_; }
 

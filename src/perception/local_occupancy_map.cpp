@@ -89,22 +89,12 @@ void LocalOccupancyMap::recenter(const Vec2& center) {
   const int ly = static_cast<int>(std::floor(center.y() / res)) - cells_ / 2;
   const Vec2 origin(lx * res, ly * res);
   if (placed_ && lx == lattice_x_ && ly == lattice_y_) return;
-  Grid2D<float> lo(cells_, cells_, res, origin, 0.0f);
-  Grid2D<uint8_t> ob(cells_, cells_, res, origin, 0);
-  if (placed_) {
-    // Cell (x, y) of the new window is cell (x + dx, y + dy) of the old one:
-    // each kept row is one contiguous run.
-    const int dx = lx - lattice_x_, dy = ly - lattice_y_;
-    const int x0 = std::max(0, -dx), x1 = std::min(cells_, cells_ - dx);
-    for (int y = std::max(0, -dy); y < std::min(cells_, cells_ - dy) && x0 < x1; ++y) {
-      const size_t to = lo.index(x0, y), from = logodds_.index(x0 + dx, y + dy);
-      std::copy_n(logodds_.data().begin() + from, x1 - x0, lo.data().begin() + to);
-      std::copy_n(observed_.data().begin() + from, x1 - x0, ob.data().begin() + to);
-    }
-  }
-  logodds_ = std::move(lo);
-  observed_ = std::move(ob);
-  inflated_ = Grid2D<uint8_t>(cells_, cells_, res, origin, kFree);
+  // Cell (x, y) of the new window is cell (x + dx, y + dy) of the old one
+  // (the constructor's window, all unknown, before the first scan).
+  const int dx = placed_ ? lx - lattice_x_ : cells_, dy = placed_ ? ly - lattice_y_ : cells_;
+  logodds_.shift(dx, dy, origin, 0.0f);
+  observed_.shift(dx, dy, origin, uint8_t{0});
+  inflated_.shift(0, 0, origin, kFree);  // rebuild_inflation() redraws it after every update
   lattice_x_ = lx;
   lattice_y_ = ly;
   placed_ = true;
