@@ -81,7 +81,7 @@ void add_walkers(const CrowdParams& p, RandomStream& rng, SceneBuilder& b, doubl
 
 }  // namespace
 
-nlohmann::ordered_json Crowd::draft(RandomStream& rng, const std::string& scene_name) const {
+nlohmann::ordered_json CrowdFamily::draft(RandomStream& rng, const std::string& scene_name) const {
   const CrowdParams& p = params;
   const double L = draw_between(rng, p.common.length_min, p.common.length_max);
   SceneBuilder b(p.common, L);

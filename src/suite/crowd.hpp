@@ -18,7 +18,9 @@ struct CrowdParams {
   void describe(ParamTable& t);
 };
 
-class Crowd : public Family {
+// Not `Crowd`: that is the walkers' simulation (world/crowd.hpp), and two
+// classes of one name in one program break the one-definition rule.
+class CrowdFamily : public Family {
  public:
   std::string name() const override { return "crowd"; }
   void describe(ParamTable& t) override { params.describe(t); }

@@ -24,7 +24,7 @@ std::unique_ptr<Family> make_family(const std::string& name) {
   if (name == "occluded_corner") return std::make_unique<OccludedCorner>();
   if (name == "doorway") return std::make_unique<Doorway>();
   if (name == "plaza_group") return std::make_unique<PlazaGroup>();
-  if (name == "crowd") return std::make_unique<Crowd>();
+  if (name == "crowd") return std::make_unique<CrowdFamily>();
   return nullptr;
 }
 
