@@ -97,9 +97,10 @@ TEST_CASE("a bench on a disk that fills up says why, and --resume completes it")
   const std::string bench = "bench --scenarios scenarios/sample_walkers.json --planners straight --trials " +
                             std::to_string(trials) + " --jobs 2 --out ";
   REQUIRE(run_ranav(bench + whole.string()).code == 0);
-  // Room for about a third of the records; provenance.json, written first, fits.
-  const rlim_t limit = fs::file_size(whole / "trials.jsonl") / 3;
-  REQUIRE(fs::file_size(whole / "provenance.json") < limit);
+  // Room for provenance.json, written first, and about a third of the
+  // records (whose size follows their timings' digits).
+  const rlim_t limit = fs::file_size(whole / "provenance.json") + fs::file_size(whole / "trials.jsonl") / 3;
+  REQUIRE(limit < fs::file_size(whole / "trials.jsonl"));
 
   const fs::path log = full.parent_path() / "ranav_full_test.log";
   const pid_t pid = spawn_ranav({"bench", "--scenarios", "scenarios/sample_walkers.json", "--planners", "straight",
