@@ -52,7 +52,7 @@ thread_local Anchor t_anchor;
 // A child made by fork() inherits the rseq area and the anchor of the
 // thread that forked, but its thread's CPU time starts again.
 void forget_anchor_in_child() { t_anchor = Anchor{}; }
-const int kAtFork = pthread_atfork(nullptr, nullptr, forget_anchor_in_child);
+[[maybe_unused]] const int kAtFork = pthread_atfork(nullptr, nullptr, forget_anchor_in_child);
 
 bool not_switched_out(const struct rseq* area) {
   std::atomic_signal_fence(std::memory_order_seq_cst);
@@ -78,7 +78,6 @@ double ask_kernel(struct rseq* area, Anchor& a) {
 double kernel_thread_cpu_seconds() { return read_clock(CLOCK_THREAD_CPUTIME_ID); }
 
 double thread_cpu_seconds() {
-  static_cast<void>(kAtFork);
   struct rseq* area = rseq_area();
   Anchor& a = t_anchor;
   if (!area || a.kernel_only) {
