@@ -50,7 +50,9 @@ TEST_CASE("thread_cpu_seconds agrees with the kernel's clock while threads compe
         const double ours1 = thread_cpu_seconds();
         const double kernel1 = kernel_thread_cpu_seconds();
         const double d_ours = ours1 - ours0, d_kernel = kernel1 - kernel0;
-        if (d_ours < 0.0 || std::abs(d_ours - d_kernel) > 20e-6 + 0.02 * d_kernel) ++bad[t];
+        // A switch counted as CPU time would be off by a time slice (ms); a
+        // loaded host's interrupts and steal move single chunks by tens of us.
+        if (d_ours < 0.0 || std::abs(d_ours - d_kernel) > 300e-6 + 0.02 * d_kernel) ++bad[t];
         ours0 = ours1;
         kernel0 = kernel1;
       }
