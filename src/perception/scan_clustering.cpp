@@ -6,6 +6,10 @@
 #include <cmath>
 #include <limits>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace ranav {
 
 void ClusteringParams::describe(ParamTable& t) {
@@ -159,40 +163,124 @@ bool can_pass(double partial, size_t left, double top, double bar) {
   return !((partial + static_cast<double>(left) * top) * (1.0 + 1e-9) < bar);
 }
 
-void fit_box(const Scan& scan, const ClusteringParams& p, const std::vector<YawAxes>& yaws, ScanCluster& c) {
+/// A box cluster's points as two arrays, and each point in the axes of the
+/// yaw being tried, for the search to run over two points at a time. The
+/// point arrays are padded to an even length with a copy of the last point:
+/// a copy moves no bound, and the closeness score sums the first `n` only.
+struct BoxPoints {
+  size_t n = 0;
+  std::vector<double> x, y, px, py;
+
+  void gather(const Scan& scan, const std::vector<int>& rays) {
+    n = rays.size();
+    const size_t padded = n + n % 2;
+    x.resize(padded);
+    y.resize(padded);
+    px.resize(padded);
+    py.resize(padded);
+    for (size_t i = 0; i < padded; ++i) {
+      const Vec2& q = scan.rays[rays[std::min(i, n - 1)]].point;
+      x[i] = q.x();
+      y[i] = q.y();
+    }
+  }
+};
+
+/// Projects the points onto the axes of `y` (into px, py) and returns their
+/// bounds: the values of folding Eigen's `cwiseMin` / `cwiseMax` over the
+/// points in order. Two lanes find the same values; which of two equal zeros
+/// (+0, -0) a bound keeps may differ from the ordered fold, and no fit
+/// depends on it: a bound enters only through hi - lo, lo + hi and the
+/// distances of points to it (floored at d0 > 0), which a zero's sign leaves
+/// unchanged unless both bounds are zero, and then every point is, and both
+/// folds keep the first point's.
+void project_bounds(BoxPoints& b, const YawAxes& y, Vec2& lo, Vec2& hi) {
+  const size_t m = b.x.size();
+  constexpr double inf = std::numeric_limits<double>::infinity();
+#if defined(__SSE2__)
+  const __m128d axx = _mm_set1_pd(y.ax.x()), axy = _mm_set1_pd(y.ax.y());
+  const __m128d ayx = _mm_set1_pd(y.ay.x()), ayy = _mm_set1_pd(y.ay.y());
+  __m128d lox = _mm_set1_pd(inf), loy = lox, hix = _mm_set1_pd(-inf), hiy = hix;
+  for (size_t i = 0; i < m; i += 2) {
+    const __m128d qx = _mm_loadu_pd(&b.x[i]), qy = _mm_loadu_pd(&b.y[i]);
+    const __m128d u = _mm_add_pd(_mm_mul_pd(qx, axx), _mm_mul_pd(qy, axy));
+    const __m128d v = _mm_add_pd(_mm_mul_pd(qx, ayx), _mm_mul_pd(qy, ayy));
+    _mm_storeu_pd(&b.px[i], u);
+    _mm_storeu_pd(&b.py[i], v);
+    // (u < lo ? u : lo): Eigen's cwiseMin, which keeps the earlier of equals.
+    lox = _mm_min_pd(u, lox);
+    loy = _mm_min_pd(v, loy);
+    hix = _mm_max_pd(u, hix);
+    hiy = _mm_max_pd(v, hiy);
+  }
+  double l[2][2], h[2][2];
+  _mm_storeu_pd(l[0], lox);
+  _mm_storeu_pd(l[1], loy);
+  _mm_storeu_pd(h[0], hix);
+  _mm_storeu_pd(h[1], hiy);
+  lo = Vec2(std::min(l[0][0], l[0][1]), std::min(l[1][0], l[1][1]));
+  hi = Vec2(std::max(h[0][0], h[0][1]), std::max(h[1][0], h[1][1]));
+#else
+  lo = Vec2(inf, inf);
+  hi = -lo;
+  for (size_t i = 0; i < m; ++i) {
+    b.px[i] = b.x[i] * y.ax.x() + b.y[i] * y.ax.y();
+    b.py[i] = b.x[i] * y.ay.x() + b.y[i] * y.ay.y();
+    lo = Vec2(std::min(lo.x(), b.px[i]), std::min(lo.y(), b.py[i]));
+    hi = Vec2(std::max(hi.x(), b.px[i]), std::max(hi.y(), b.py[i]));
+  }
+#endif
+}
+
+/// Zhang et al. 2017: each point scores 1 / (distance to the nearer of the
+/// two box edges it is closest to, floored at d0), summed in point order.
+/// -inf when, checked every 16 points, the score can no longer pass `bar`.
+double closeness_score(const BoxPoints& b, const Vec2& lo, const Vec2& hi, double floor_m, double bar) {
+  const double top_term = 1.0 / floor_m;  // no point adds more
+  const size_t n = b.n;
+  auto term = [&](size_t i) {
+    const double d1 = std::min(hi.x() - b.px[i], b.px[i] - lo.x());
+    const double d2 = std::min(hi.y() - b.py[i], b.py[i] - lo.y());
+    return 1.0 / std::max(std::min(d1, d2), floor_m);
+  };
+  double score = 0.0;
+  size_t i = 0;
+#if defined(__SSE2__)
+  // The terms two at a time, added one at a time: the sum's order is kept.
+  // std::min(a, b) is (b < a ? b : a), _mm_min_pd(b, a); likewise max.
+  const __m128d hx = _mm_set1_pd(hi.x()), lx = _mm_set1_pd(lo.x());
+  const __m128d hy = _mm_set1_pd(hi.y()), ly = _mm_set1_pd(lo.y());
+  const __m128d fl = _mm_set1_pd(floor_m), one = _mm_set1_pd(1.0);
+  for (; i + 1 < n; i += 2) {
+    const __m128d u = _mm_loadu_pd(&b.px[i]), v = _mm_loadu_pd(&b.py[i]);
+    const __m128d d1 = _mm_min_pd(_mm_sub_pd(u, lx), _mm_sub_pd(hx, u));
+    const __m128d d2 = _mm_min_pd(_mm_sub_pd(v, ly), _mm_sub_pd(hy, v));
+    double t[2];
+    _mm_storeu_pd(t, _mm_div_pd(one, _mm_max_pd(fl, _mm_min_pd(d2, d1))));
+    score += t[0];
+    score += t[1];
+    if ((i + 1) % 16 == 15 && !can_pass(score, n - 2 - i, top_term, bar)) return -std::numeric_limits<double>::infinity();
+  }
+#endif
+  for (; i < n; ++i) {
+    score += term(i);
+    if (i % 16 == 15 && !can_pass(score, n - 1 - i, top_term, bar)) return -std::numeric_limits<double>::infinity();
+  }
+  return score;
+}
+
+void fit_box(const Scan& scan, const ClusteringParams& p, const std::vector<YawAxes>& yaws, BoxPoints& points,
+             ScanCluster& c) {
   Vec2 best_lo = Vec2::Zero(), best_hi = Vec2::Zero();
   double best_yaw = 0.0;
   const bool closeness = p.box_criterion == "closeness";
   double best_score = -std::numeric_limits<double>::infinity();
-  const double top_term = 1.0 / p.box_closeness_floor_m;  // no point of the closeness score adds more
-  std::vector<Vec2> projected(c.rays.size());  // each point in the box axes of one yaw
+  points.gather(scan, c.rays);
   for (const YawAxes& y : yaws) {
-    Vec2 lo(std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity());
-    Vec2 hi = -lo;
-    for (size_t i = 0; i < c.rays.size(); ++i) {
-      const Vec2& q = scan.rays[c.rays[i]].point;
-      projected[i] = Vec2(q.dot(y.ax), q.dot(y.ay));
-      lo = lo.cwiseMin(projected[i]);
-      hi = hi.cwiseMax(projected[i]);
-    }
-    double score = 0.0;
-    if (closeness) {
-      // Zhang et al. 2017: each point scores 1 / (distance to the nearer of
-      // the two box edges it is closest to, floored at d0).
-      const size_t n = projected.size();
-      for (size_t i = 0; i < n; ++i) {
-        const Vec2& pr = projected[i];
-        const double d1 = std::min(hi.x() - pr.x(), pr.x() - lo.x());
-        const double d2 = std::min(hi.y() - pr.y(), pr.y() - lo.y());
-        score += 1.0 / std::max(std::min(d1, d2), p.box_closeness_floor_m);
-        if (i % 16 == 15 && !can_pass(score, n - 1 - i, top_term, best_score + 1e-12)) {
-          score = -std::numeric_limits<double>::infinity();
-          break;
-        }
-      }
-    } else {
-      score = -(hi.x() - lo.x()) * (hi.y() - lo.y());
-    }
+    Vec2 lo, hi;
+    project_bounds(points, y, lo, hi);
+    const double score = closeness ? closeness_score(points, lo, hi, p.box_closeness_floor_m, best_score + 1e-12)
+                                   : -(hi.x() - lo.x()) * (hi.y() - lo.y());
     if (score > best_score + 1e-12) {
       best_score = score;
       best_lo = lo;
@@ -294,6 +382,7 @@ std::vector<ScanCluster> cluster_scan(const Scan& scan, const ClusteringParams& 
   // ---- split each group where the label changes for long enough
   std::vector<ScanCluster> clusters;
   std::vector<YawAxes> yaws;  // made when the first box is fitted
+  BoxPoints box_points;       // the boxes' scratch arrays
   for (const auto& g : groups) {
     // Runs of equal labels; short runs take their predecessor's label.
     std::vector<std::pair<SemanticClass, std::vector<int>>> runs;
@@ -330,7 +419,7 @@ std::vector<ScanCluster> cluster_scan(const Scan& scan, const ClusteringParams& 
         fit_circle(scan, p, c);
       else {
         if (yaws.empty()) yaws = box_yaws(p);
-        fit_box(scan, p, yaws, c);
+        fit_box(scan, p, yaws, box_points, c);
       }
       clusters.push_back(std::move(c));
     }

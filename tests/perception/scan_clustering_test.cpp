@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "perception/label_noise.hpp"
@@ -68,12 +69,20 @@ TEST_CASE("a building gets the oriented box of its visible faces", "[perception]
 
 namespace {
 
-// The closeness criterion by its definition: every yaw's full score, the
-// first yaw that beats the best by more than 1e-12 wins.
-double best_closeness_yaw(const Scan& scan, const ScanCluster& c, const ClusteringParams& p) {
+// The box search by its definition: every yaw's bounds folded point by point
+// with Eigen's cwiseMin / cwiseMax, its full score (closeness or area); the
+// first yaw that beats the best by more than 1e-12 wins. Buildings only (no
+// vehicle depth prior).
+struct ReferenceBox {
+  double yaw = 0.0;
+  Vec2 center, half;
+};
+
+ReferenceBox reference_box(const Scan& scan, const ScanCluster& c, const ClusteringParams& p) {
   const double step = deg2rad(p.box_yaw_step_deg);
   const int n_steps = std::max(1, static_cast<int>(std::floor(0.5 * kPi / step)));
-  double best = -std::numeric_limits<double>::infinity(), best_yaw = 0.0;
+  double best = -std::numeric_limits<double>::infinity();
+  ReferenceBox out;
   for (int k = 0; k < n_steps; ++k) {
     const double yaw = k * step;
     const Vec2 ax = unit(yaw), ay = unit(yaw + 0.5 * kPi);
@@ -85,17 +94,47 @@ double best_closeness_yaw(const Scan& scan, const ScanCluster& c, const Clusteri
       hi = hi.cwiseMax(q);
     }
     double score = 0.0;
-    for (const Vec2& q : pr)
-      score += 1.0 / std::max(std::min(std::min(hi.x() - q.x(), q.x() - lo.x()), std::min(hi.y() - q.y(), q.y() - lo.y())),
-                              p.box_closeness_floor_m);
+    if (p.box_criterion == "closeness")
+      for (const Vec2& q : pr)
+        score += 1.0 / std::max(std::min(std::min(hi.x() - q.x(), q.x() - lo.x()), std::min(hi.y() - q.y(), q.y() - lo.y())),
+                                p.box_closeness_floor_m);
+    else
+      score = -(hi.x() - lo.x()) * (hi.y() - lo.y());
     if (score > best + 1e-12) {
       best = score;
-      best_yaw = yaw;
+      const Vec2 mid = 0.5 * (lo + hi);
+      out = {yaw, ax * mid.x() + ay * mid.y(), 0.5 * (hi - lo)};
     }
   }
-  return best_yaw;
+  return out;
 }
 
+double best_closeness_yaw(const Scan& scan, const ScanCluster& c, const ClusteringParams& p) {
+  return reference_box(scan, c, p).yaw;
+}
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// A scan whose hits are exactly `points`, seen from `origin`, all of one building.
+Scan scan_of_points(const std::vector<Vec2>& points, const Vec2& origin) {
+  Scan scan;
+  scan.origin = origin;
+  scan.range_max = 50.0;
+  for (const Vec2& q : points) {
+    ScanRay r;
+    r.hit = true;
+    r.point = q;
+    r.range = (q - origin).norm();
+    r.angle = std::atan2(q.y() - origin.y(), q.x() - origin.x());
+    r.object_id = 0;
+    r.cls = SemanticClass::Building;
+    scan.rays.push_back(r);
+  }
+  return scan;
+}
+
+// Exact zeros get a random sign: the bounds must keep the one the ordered fold keeps.
+double signed_zero(double v, RandomStream& rng) { return v == 0.0 && rng.index(2) ? -0.0 : v; }
 }  // namespace
 
 TEST_CASE("a box's yaw is the one of the highest full closeness score", "[perception][clustering]") {
@@ -178,4 +217,46 @@ TEST_CASE("label noise flips hits but the majority keeps the class", "[perceptio
     apply_label_noise(b, noise, r2);
     for (size_t i = 0; i < a.rays.size(); ++i) CHECK(a.rays[i].cls == b.rays[i].cls);
   }
+}
+
+TEST_CASE("the box search's bounds and yaw are bit for bit those of its definition", "[perception][clustering]") {
+  // L-shapes on a 0.25 m grid (exact zeros of either sign, ties between
+  // points), the same rotated, and walls on x = 0 whose width is a zero of
+  // one sign or the other; odd and even point counts; both criteria.
+  RandomStream rng(12, "clustering", 0, "box bits");
+  int boxes = 0, differ = 0;
+  for (int k = 0; k < 600; ++k) {
+    std::vector<Vec2> pts;
+    const int n1 = static_cast<int>(rng.index(25)), n2 = 2 + static_cast<int>(rng.index(25));
+    if (k % 3 == 2) {
+      for (int i = 0; i < n2; ++i) pts.push_back(Vec2(signed_zero(0.0, rng), 1.0 + 0.05 * i));
+    } else {
+      const Vec2 corner(0.25 * (static_cast<int>(rng.index(17)) - 8), 0.25 * (static_cast<int>(rng.index(17)) - 8));
+      for (int i = n1; i > 0; --i) pts.push_back(corner + Vec2(0.05 * i, 0.0));
+      for (int i = 0; i < n2; ++i) pts.push_back(corner + Vec2(0.0, 0.05 * i));
+      const double yaw = k % 3 == 1 ? rng.uniform(-kPi, kPi) : 0.0;
+      for (Vec2& q : pts) {
+        q = unit(yaw) * q.x() + unit(yaw + 0.5 * kPi) * q.y();
+        q = Vec2(signed_zero(q.x(), rng), signed_zero(q.y(), rng));
+      }
+    }
+    ClusteringParams p;
+    if (k % 2) p.box_criterion = "area";
+    const Scan scan = scan_of_points(pts, Vec2(-9.0, -9.5));
+    for (const ScanCluster& cl : cluster_scan(scan, p)) {
+      REQUIRE_FALSE(cl.circle);
+      ++boxes;
+      const ReferenceBox ref = reference_box(scan, cl, p);
+      const bool same = same_bits(cl.yaw, ref.yaw) && same_bits(cl.center.x(), ref.center.x()) &&
+                        same_bits(cl.center.y(), ref.center.y()) && same_bits(cl.half_extent.x(), ref.half.x()) &&
+                        same_bits(cl.half_extent.y(), ref.half.y());
+      if (!same) {
+        UNSCOPED_INFO("shape " << k << ": half " << cl.half_extent.transpose() << " vs " << ref.half.transpose());
+        ++differ;
+      }
+    }
+  }
+  INFO(boxes << " boxes");
+  REQUIRE(boxes >= 600);
+  CHECK(differ == 0);
 }
