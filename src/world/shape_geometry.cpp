@@ -74,11 +74,14 @@ struct Clip {
   void plane(const Vec2& nrm, const Vec2& a, const Vec2& o, const Vec2& d) {
     const double num = nrm.dot(a - o);  // > 0 when the origin is on the inner side
     const double den = nrm.dot(d);
+    side(num, den, num / den);
+  }
+  /// A side's numerator, denominator and their quotient t (unused when den is 0).
+  void side(double num, double den, double t) {
     if (den == 0.0) {
       if (num < 0.0) empty = true;
       return;
     }
-    const double t = num / den;
     if (den < 0.0)
       t_in = std::max(t_in, t);
     else
@@ -96,11 +99,20 @@ double box_entry(const Shape& s, const Vec2& o, const Vec2& d) {
   const Vec2 lo = to_box_frame(o - s.center, c, sn);
   const Vec2 ld = to_box_frame(d, c, sn);
   const double hx = s.half_extent.x(), hy = s.half_extent.y();
+  const double px = lo.x(), py = lo.y(), qx = ld.x(), qy = ld.y();
+  // Clip::plane of the four sides, normal (+-1, 0) or (0, +-1), with its dot
+  // products written out term by term as Eigen forms them (a zero normal
+  // component still adds its signed zero), all four divisions up front.
+  const double n0 = (hx - px) + 0.0 * (0.0 - py), d0 = qx + 0.0 * qy;
+  const double n1 = -(-hx - px) + 0.0 * (0.0 - py), d1 = -qx + 0.0 * qy;
+  const double n2 = 0.0 * (0.0 - px) + (hy - py), d2 = 0.0 * qx + qy;
+  const double n3 = 0.0 * (0.0 - px) + -(-hy - py), d3 = 0.0 * qx + -qy;
+  const double t0 = n0 / d0, t1 = n1 / d1, t2 = n2 / d2, t3 = n3 / d3;
   Clip clip;
-  clip.plane(Vec2(1, 0), Vec2(hx, 0), lo, ld);
-  clip.plane(Vec2(-1, 0), Vec2(-hx, 0), lo, ld);
-  clip.plane(Vec2(0, 1), Vec2(0, hy), lo, ld);
-  clip.plane(Vec2(0, -1), Vec2(0, -hy), lo, ld);
+  clip.side(n0, d0, t0);
+  clip.side(n1, d1, t1);
+  clip.side(n2, d2, t2);
+  clip.side(n3, d3, t3);
   return clip.entry();
 }
 

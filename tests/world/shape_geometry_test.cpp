@@ -1,7 +1,10 @@
 // Exact footprint geometry: signed distances and ray entries against closed forms.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstring>
+#include <limits>
 
+#include "common/rng.hpp"
 #include "tests/support/scenes.hpp"
 #include "world/shape_geometry.hpp"
 
@@ -46,4 +49,66 @@ TEST_CASE("ray entry distances, misses, and rays starting inside", "[world][geom
   CHECK(ray_entry(p, Vec2::Zero(), Vec2(4, 3), Vec2(-0.6, -0.8)) == Approx(12.0 / 5.0));
   CHECK(std::isinf(ray_entry(p, Vec2::Zero(), Vec2(1, 1), Vec2(1, 0))));
   CHECK(ray_entry(p, Vec2(10, 0), Vec2(8, 1), Vec2(1, 0)) == Approx(2.0));
+}
+
+namespace {
+
+// A box's ray entry by the Cyrus-Beck clip of its four sides, each side's
+// plane terms as Eigen's dot products form them: the definition the box test
+// is written from.
+double clipped_box_entry(const Shape& b, const Vec2& origin, const Vec2& dir) {
+  const double c = std::cos(b.yaw), s = std::sin(b.yaw);
+  const Vec2 v = origin - b.center;
+  const Vec2 o(c * v.x() + s * v.y(), -s * v.x() + c * v.y());
+  const Vec2 d(c * dir.x() + s * dir.y(), -s * dir.x() + c * dir.y());
+  const double inf = std::numeric_limits<double>::infinity();
+  double t_in = -inf, t_out = inf;
+  bool empty = false;
+  const double hx = b.half_extent.x(), hy = b.half_extent.y();
+  const Vec2 normals[4] = {Vec2(1, 0), Vec2(-1, 0), Vec2(0, 1), Vec2(0, -1)};
+  const Vec2 points[4] = {Vec2(hx, 0), Vec2(-hx, 0), Vec2(0, hy), Vec2(0, -hy)};
+  for (int k = 0; k < 4; ++k) {
+    const double num = normals[k].dot(points[k] - o), den = normals[k].dot(d);
+    if (den == 0.0) {
+      empty = empty || num < 0.0;
+      continue;
+    }
+    if (den < 0.0)
+      t_in = std::max(t_in, num / den);
+    else
+      t_out = std::min(t_out, num / den);
+  }
+  return empty || t_in > t_out || t_in < 0.0 ? inf : t_in;
+}
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+}  // namespace
+
+TEST_CASE("a box's ray entry is its four-sided clip bit for bit", "[world][geometry]") {
+  // Rotated boxes hit from outside, rays along the axes (a zero direction
+  // component), origins on a side or a corner of an axis-aligned box (zero
+  // numerators of either sign), inside and behind.
+  RandomStream rng(5, "geometry", 0, "box entry");
+  int rays = 0, hits = 0, differ = 0;
+  for (int k = 0; k < 4000; ++k) {
+    const bool aligned = k % 2 == 0;
+    const Vec2 half(0.25 * (1 + static_cast<int>(rng.index(8))), 0.25 * (1 + static_cast<int>(rng.index(8))));
+    const Shape b = box("b", SemanticClass::Building, Vec2::Zero(), half, aligned ? 0.0 : rng.uniform(-kPi, kPi)).shape;
+    Vec2 origin(rng.uniform(-5.0, 5.0), rng.uniform(-5.0, 5.0));
+    if (aligned && k % 4 == 0) origin = Vec2(rng.index(2) ? half.x() : -half.x(), 0.25 * (static_cast<int>(rng.index(33)) - 16));
+    if (aligned && k % 8 == 2) origin = Vec2(0.25 * (static_cast<int>(rng.index(33)) - 16), rng.index(2) ? half.y() : -half.y());
+    const double heading = k % 3 == 0 ? 0.5 * kPi * static_cast<int>(rng.index(4)) : rng.uniform(-kPi, kPi);
+    const Vec2 dir = k % 3 == 0 ? Vec2(std::round(std::cos(heading)), std::round(std::sin(heading))) : unit(heading);
+    const double got = ray_entry(b, Vec2::Zero(), origin, dir), want = clipped_box_entry(b, origin, dir);
+    ++rays;
+    hits += std::isfinite(want);
+    if (!same_bits(got, want)) {
+      UNSCOPED_INFO("ray " << k << ": " << got << " vs " << want);
+      ++differ;
+    }
+  }
+  INFO(rays << " rays, " << hits << " hits");
+  REQUIRE(hits > 500);
+  CHECK(differ == 0);
 }
