@@ -259,7 +259,8 @@ double closeness_score(const BoxPoints& b, const Vec2& lo, const Vec2& hi, doubl
     _mm_storeu_pd(t, _mm_div_pd(one, _mm_max_pd(fl, _mm_min_pd(d2, d1))));
     score += t[0];
     score += t[1];
-    if ((i + 1) % 16 == 15 && !can_pass(score, n - 2 - i, top_term, bar)) return -std::numeric_limits<double>::infinity();
+    if ((i + 1) % 16 == 15 && !can_pass(score, n - 2 - i, top_term, bar))
+      return -std::numeric_limits<double>::infinity();
   }
 #endif
   for (; i < n; ++i) {

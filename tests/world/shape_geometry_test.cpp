@@ -96,8 +96,9 @@ TEST_CASE("a box's ray entry is its four-sided clip bit for bit", "[world][geome
     const Vec2 half(0.25 * (1 + static_cast<int>(rng.index(8))), 0.25 * (1 + static_cast<int>(rng.index(8))));
     const Shape b = box("b", SemanticClass::Building, Vec2::Zero(), half, aligned ? 0.0 : rng.uniform(-kPi, kPi)).shape;
     Vec2 origin(rng.uniform(-5.0, 5.0), rng.uniform(-5.0, 5.0));
-    if (aligned && k % 4 == 0) origin = Vec2(rng.index(2) ? half.x() : -half.x(), 0.25 * (static_cast<int>(rng.index(33)) - 16));
-    if (aligned && k % 8 == 2) origin = Vec2(0.25 * (static_cast<int>(rng.index(33)) - 16), rng.index(2) ? half.y() : -half.y());
+    const double along = 0.25 * (static_cast<int>(rng.index(33)) - 16);  // -4 to 4 m, on the 0.25 m grid
+    if (aligned && k % 4 == 0) origin = Vec2(rng.index(2) ? half.x() : -half.x(), along);
+    if (aligned && k % 8 == 2) origin = Vec2(along, rng.index(2) ? half.y() : -half.y());
     const double heading = k % 3 == 0 ? 0.5 * kPi * static_cast<int>(rng.index(4)) : rng.uniform(-kPi, kPi);
     const Vec2 dir = k % 3 == 0 ? Vec2(std::round(std::cos(heading)), std::round(std::sin(heading))) : unit(heading);
     const double got = ray_entry(b, Vec2::Zero(), origin, dir), want = clipped_box_entry(b, origin, dir);
