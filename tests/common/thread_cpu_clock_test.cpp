@@ -24,14 +24,21 @@ double burn(int n) {
 
 TEST_CASE("thread_cpu_seconds leaves out the time the thread sleeps", "[common]") {
   // Shorter than the 10 ms after which the kernel is asked anyway, so only
-  // seeing the switch keeps the sleep out.
+  // seeing the switch keeps the sleep out. Compared with the kernel's clock
+  // around the same interval, not with zero: a kernel without
+  // CONFIG_IRQ_TIME_ACCOUNTING (this machine's) charges the interrupt work it
+  // does while the thread is current to the thread (1.1 ms once, under the
+  // sanitizers on a busy host), where a sleep counted as CPU time adds 4 ms.
   burn(2000);
   for (int i = 0; i < 20; ++i) {
+    const double k0 = kernel_thread_cpu_seconds();
     const double t0 = thread_cpu_seconds();
     std::this_thread::sleep_for(std::chrono::milliseconds(4));
     const double slept = thread_cpu_seconds() - t0;
+    const double kernel_slept = kernel_thread_cpu_seconds() - k0;
+    INFO("ours " << slept << " s, the kernel's " << kernel_slept << " s");
     REQUIRE(slept >= 0.0);
-    REQUIRE(slept < 0.001);
+    REQUIRE(slept < kernel_slept + 0.001);
   }
 }
 
